@@ -1,0 +1,43 @@
+# Build of the sdpd-melt LAMMPS plugin (sdpdmeltplugin.so) and its C++ unit tests.
+#   cmake -S cmake -B build/plugin -D LAMMPS_SOURCE_DIR=/path/to/lammps
+# The plugin is compiled against the headers of the same LAMMPS tree that liblammps was built
+# from; it does not link liblammps (the symbols come from the process that loads it).
+cmake_minimum_required(VERSION 3.16)
+project(sdpdmelt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "Top of the LAMMPS source tree (with src/version.h)")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/version.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS tree (no src/version.h)")
+endif()
+# Must match the integer sizes liblammps was built with (LAMMPS's default).
+set(LAMMPS_SIZES "LAMMPS_SMALLBIG" CACHE STRING "LAMMPS_SMALLBIG, LAMMPS_BIGBIG or LAMMPS_SMALLSMALL")
+
+set(MPI_CXX_SKIP_MPICXX TRUE)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(OpenMP COMPONENTS CXX)
+
+get_filename_component(SDPD_SRC "${CMAKE_CURRENT_SOURCE_DIR}/../src" ABSOLUTE)
+get_filename_component(SDPD_TESTS "${CMAKE_CURRENT_SOURCE_DIR}/../tests/cpp" ABSOLUTE)
+file(GLOB SDPD_SOURCES CONFIGURE_DEPENDS "${SDPD_SRC}/*.cpp")
+
+add_library(sdpdmeltplugin MODULE ${SDPD_SOURCES})
+target_include_directories(sdpdmeltplugin PRIVATE "${SDPD_SRC}" "${LAMMPS_SOURCE_DIR}/src")
+target_compile_definitions(sdpdmeltplugin PRIVATE ${LAMMPS_SIZES} LAMMPS_OMP_COMPAT=4)
+target_link_libraries(sdpdmeltplugin PRIVATE MPI::MPI_CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(sdpdmeltplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(sdpdmeltplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(sdpdmeltplugin PROPERTIES PREFIX "" SUFFIX ".so")
+
+# Unit tests of the pure physics functions: no LAMMPS needed.
+add_executable(sdpd_unit_tests "${SDPD_TESTS}/test_physics.cpp")
+target_include_directories(sdpd_unit_tests PRIVATE "${SDPD_SRC}")
+target_compile_options(sdpd_unit_tests PRIVATE -Wall -Wextra)

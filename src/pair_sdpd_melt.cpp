@@ -1,0 +1,843 @@
+/* ----------------------------------------------------------------------
+   sdpd-melt: pair_style sdpd/melt (see pair_sdpd_melt.h and doc/pair_sdpd_melt.rst)
+------------------------------------------------------------------------- */
+
+#include "pair_sdpd_melt.h"
+
+#include "atom.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "sdpd_pair_terms.h"
+#include "sdpd_random.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace SDPDMelt;
+
+namespace {
+enum { STAGE_DENSITY, STAGE_STATE, STAGE_HEAT };
+
+const char cite_sdpd_melt[] =
+    "pair sdpd/melt command: doi:10.1103/PhysRevE.67.026705\n\n"
+    "@Article{Espanol03,\n"
+    " author = {P. Espa{\\~n}ol and M. Revenga},\n"
+    " title = {Smoothed dissipative particle dynamics},\n"
+    " journal = {Phys. Rev. E},\n"
+    " year = 2003,\n"
+    " volume = 67,\n"
+    " pages = {026705}\n"
+    "}\n\n";
+
+// Material keywords of pair_coeff, in write_data order.
+const char *const material_keywords[] = {"rho0", "c", "cv", "eta", "zeta", "kappa",
+                                         "T0", "P0", "alpha", "gamma"};
+constexpr int n_material_keywords = 10;
+// Keywords a new material must name (the others have documented defaults).
+const char *const required_keywords[] = {"rho0", "c", "cv", "eta", "kappa", "T0"};
+constexpr int n_required_keywords = 6;
+
+double *material_field(Material &m, int k)
+{
+  double *fields[] = {&m.rho0, &m.c, &m.cv, &m.eta, &m.zeta, &m.kappa, &m.T0, &m.P0, &m.alpha, &m.gamma};
+  return fields[k];
+}
+
+bool yes_no(const char *style, const char *key, const char *value, Error *error)
+{
+  if (strcmp(value, "yes") == 0) return true;
+  if (strcmp(value, "no") == 0) return false;
+  error->all(FLERR, "{} {}: '{}' is not accepted (use yes or no)", style, key, value);
+  return false;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
+    Pair(lmp), mat(nullptr), mat_set(nullptr), cut(nullptr), cut_set(nullptr),
+    kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), nmax(0), numdens(nullptr),
+    temp(nullptr), press(nullptr), heat(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
+    state_valid(false), loop_ev(nullptr), loop_noev(nullptr)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_sdpd_melt);
+  single_enable = 0;
+  restartinfo = 1;
+  writedata = 1;
+  comm_forward = 6;
+  comm_reverse = 1;
+  cut_global = 0.0;
+  kernel = KERNEL_WENDLAND_C2;
+  eos = EOS_SEPARABLE;
+  seed = 0;
+  noise_flag = 1;
+  conduction_flag = 1;
+  bulk_flag = 1;
+  zeta_cap_flag = 0;
+}
+
+PairSDPDMelt::~PairSDPDMelt()
+{
+  if (copymode) return;
+  memory->destroy(numdens);
+  memory->destroy(temp);
+  memory->destroy(press);
+  memory->destroy(heat);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cut);
+    memory->destroy(cutsq);
+    memory->destroy(cut_set);
+    memory->destroy(acoef);
+    memory->destroy(bcoef);
+    memory->destroy(kappa_ij);
+    memory->destroy(kern);
+    delete[] mat;
+    delete[] mat_set;
+  }
+}
+
+void PairSDPDMelt::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cut, n, n, "pair:cut");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(cut_set, n, n, "pair:cut_set");
+  memory->create(acoef, n, n, "pair:acoef");
+  memory->create(bcoef, n, n, "pair:bcoef");
+  memory->create(kappa_ij, n, n, "pair:kappa_ij");
+  memory->create(kern, n, n, "pair:kern");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      cut_set[i][j] = 0;
+      cut[i][j] = cutsq[i][j] = acoef[i][j] = bcoef[i][j] = kappa_ij[i][j] = 0.0;
+      kern[i][j] = KernelCoeffs();
+    }
+  mat = new Material[n];
+  mat_set = new int[n];
+  for (int i = 0; i < n; i++) mat_set[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sdpd/melt cutoff [kernel lucy|wendland] [eos separable|tait|taylor] [noise yes|no]
+                        [seed N] [conduction yes|no] [bulk yes|no] [zeta/cap yes|no]
+------------------------------------------------------------------------- */
+
+void PairSDPDMelt::settings(int narg, char **arg)
+{
+  const char *style = "pair_style sdpd/melt";
+  if (narg < 1)
+    error->all(FLERR, "{}: expected a cutoff (distance units, > 0) and optional keywords", style);
+  cut_global = utils::numeric(FLERR, arg[0], false, lmp);
+  if (cut_global <= 0.0)
+    error->all(FLERR, "{}: cutoff = {} is out of range (must be > 0, distance units)", style,
+               arg[0]);
+
+  bool seed_given = false;
+  for (int iarg = 1; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", style, key);
+    const char *val = arg[iarg + 1];
+    if (strcmp(key, "kernel") == 0) {
+      if (strcmp(val, "lucy") == 0)
+        kernel = KERNEL_LUCY;
+      else if (strcmp(val, "wendland") == 0)
+        kernel = KERNEL_WENDLAND_C2;
+      else
+        error->all(FLERR, "{} kernel: '{}' is not accepted (use lucy or wendland)", style, val);
+    } else if (strcmp(key, "eos") == 0) {
+      if (strcmp(val, "separable") == 0)
+        eos = EOS_SEPARABLE;
+      else if (strcmp(val, "tait") == 0)
+        eos = EOS_TAIT;
+      else if (strcmp(val, "taylor") == 0)
+        eos = EOS_TAYLOR;
+      else
+        error->all(FLERR, "{} eos: '{}' is not accepted (use separable, tait or taylor)", style,
+                   val);
+    } else if (strcmp(key, "noise") == 0) {
+      noise_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "conduction") == 0) {
+      conduction_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "bulk") == 0) {
+      bulk_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "zeta/cap") == 0) {
+      zeta_cap_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "seed") == 0) {
+      seed = utils::inumeric(FLERR, val, false, lmp);
+      if (seed <= 0) error->all(FLERR, "{} seed: {} is out of range (must be > 0)", style, val);
+      seed_given = true;
+    } else {
+      error->all(FLERR,
+                 "{}: unknown keyword '{}' (accepted: kernel, eos, noise, seed, conduction, "
+                 "bulk, zeta/cap)",
+                 style, key);
+    }
+  }
+  if (noise_flag && !seed_given)
+    error->all(FLERR, "{}: noise yes needs 'seed N' (N > 0); use 'noise no' to switch it off",
+               style);
+
+  // reset cutoffs that were not set explicitly
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (!cut_set[i][j]) cut[i][j] = cut_global;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J [rho0 v] [c v] [cv v] [eta v] [zeta v] [kappa v] [T0 v] [P0 v]
+                  [alpha v] [gamma v] [cut v]
+   Material keywords apply to I = J; cut to any pair.
+------------------------------------------------------------------------- */
+
+void PairSDPDMelt::parse_coeff_keywords(int narg, char **arg, Material &m, int &given_mask,
+                                        double &cut_one, int &cut_given)
+{
+  const char *style = "pair_coeff sdpd/melt";
+  given_mask = 0;
+  cut_given = 0;
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", style, key);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(key, "cut") == 0) {
+      if (value <= 0.0)
+        error->all(FLERR, "{}: cut = {} is out of range (must be > 0, distance units)", style,
+                   arg[iarg + 1]);
+      cut_one = value;
+      cut_given = 1;
+      continue;
+    }
+    int k = 0;
+    while (k < n_material_keywords && strcmp(key, material_keywords[k]) != 0) k++;
+    if (k == n_material_keywords)
+      error->all(FLERR,
+                 "{}: unknown keyword '{}' (accepted: rho0, c, cv, eta, zeta, kappa, T0, P0, "
+                 "alpha, gamma, cut)",
+                 style, key);
+    *material_field(m, k) = value;
+    given_mask |= 1 << k;
+  }
+}
+
+void PairSDPDMelt::coeff(int narg, char **arg)
+{
+  const char *style = "pair_coeff sdpd/melt";
+  if (narg < 3)
+    error->all(FLERR, "{}: expected I J keyword value ... (see doc/pair_sdpd_melt.rst)", style);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  // Parse once into a scratch material to validate, then apply to each diagonal type.
+  Material given;
+  int mask = 0, cut_given = 0;
+  double cut_one = cut_global;
+  parse_coeff_keywords(narg, arg, given, mask, cut_one, cut_given);
+
+  const int dim = domain->dimension;
+  int count = 0, diag = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (i == j && mask) {
+        Material m = mat_set[i] ? mat[i] : Material();
+        for (int k = 0; k < n_material_keywords; k++)
+          if (mask & (1 << k)) *material_field(m, k) = *material_field(given, k);
+        if (!mat_set[i]) {
+          std::string missing;
+          for (int r = 0; r < n_required_keywords; r++) {
+            int k = 0;
+            while (strcmp(material_keywords[k], required_keywords[r]) != 0) k++;
+            if (!(mask & (1 << k))) missing += std::string(" ") + required_keywords[r];
+          }
+          if (!missing.empty())
+            error->all(FLERR, "{}: type {} needs the keywords rho0 c cv eta kappa T0 (missing:{})",
+                       style, i, missing);
+        }
+        // ranges (units: see doc/pair_sdpd_melt.rst)
+        if (m.rho0 <= 0.0)
+          error->all(FLERR, "{}: rho0 = {} is out of range (must be > 0, mass/volume)", style, m.rho0);
+        if (m.c <= 0.0)
+          error->all(FLERR, "{}: c = {} is out of range (must be > 0, velocity)", style, m.c);
+        if (m.cv <= 0.0)
+          error->all(FLERR, "{}: cv = {} is out of range (must be > 0, energy/(mass temperature))",
+                     style, m.cv);
+        if (m.eta < 0.0)
+          error->all(FLERR, "{}: eta = {} is out of range (must be >= 0, pressure*time)", style,
+                     m.eta);
+        if (m.zeta < 0.0)
+          error->all(FLERR, "{}: zeta = {} is out of range (must be >= 0, pressure*time)", style,
+                     m.zeta);
+        if (m.kappa < 0.0)
+          error->all(FLERR, "{}: kappa = {} is out of range (must be >= 0, power/(length temperature))",
+                     style, m.kappa);
+        if (m.T0 <= 0.0)
+          error->all(FLERR, "{}: T0 = {} is out of range (must be > 0, temperature)", style, m.T0);
+        if (m.gamma <= 1.0)
+          error->all(FLERR, "{}: gamma = {} is out of range (must be > 1)", style, m.gamma);
+        const double zmax = (dim + 2.0) / dim * m.eta;
+        if (m.zeta > zmax) {
+          if (!zeta_cap_flag)
+            error->all(FLERR,
+                       "{}: zeta = {} is out of range for type {} (must be <= (D+2)/D eta = {} so "
+                       "that the friction a_ij stays >= 0; or pair_style keyword zeta/cap yes)",
+                       style, m.zeta, i, zmax);
+          if (comm->me == 0)
+            error->warning(FLERR, "{}: zeta = {} of type {} capped at (D+2)/D eta = {}", style,
+                           m.zeta, i, zmax);
+          m.zeta = zmax;
+        }
+        m.K = m.rho0 * m.c * m.c;
+        mat[i] = m;
+        mat_set[i] = 1;
+        setflag[i][i] = 1;
+        diag++;
+      }
+      if (cut_given) {
+        cut[i][j] = cut_one;
+        cut_set[i][j] = 1;
+        if (i != j) setflag[i][j] = 1;
+      } else if (i == j && mask && !cut_set[i][i]) {
+        cut[i][i] = cut_global;
+      }
+      count++;
+    }
+  }
+  if (mask && diag == 0)
+    error->all(FLERR, "{}: material keywords (rho0, c, cv, ...) need I = J (a type's own material)",
+               style);
+  if (count == 0) error->all(FLERR, "{}: no type pair was set by 'pair_coeff {} {}'", style, arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDMelt::init_style()
+{
+  const char *style = "pair sdpd/melt";
+  if (!atom->tag_enable)
+    error->all(FLERR, "{} requires atom IDs (atom_modify id yes): its random numbers are keyed by them",
+               style);
+  if (force->ftm2v != 1.0 || force->nktv2p != 1.0 || force->mvv2e != 1.0)
+    error->all(FLERR,
+               "{} does not support units {}: it needs a unit style in which force*distance, "
+               "pressure*volume and mass*velocity^2 are all energy (si, cgs, micro, nano or lj)",
+               style, update->unit_style);
+  if (modify->get_fix_by_style("^sdpd/melt/nve").empty())
+    error->all(FLERR,
+               "{} needs fix sdpd/melt/nve: without it the entropy would never be advanced", style);
+  if (noise_flag && update->dt <= 0.0) error->all(FLERR, "{}: noise needs a timestep > 0", style);
+
+  find_entropy();
+  neighbor->add_request(this);
+  // The default skin of units si/cgs (1 mm / 0.1 cm) dwarfs micrometre-scale cutoffs and makes
+  // neighbour lists of the whole box.
+  if (neighbor->skin > cut_global && comm->me == 0)
+    error->warning(FLERR,
+                   "{}: neighbor skin {} is larger than the cutoff {}; a skin of about 0.1-0.3 "
+                   "cutoff (neighbor 0.2*cutoff bin) saves memory and time",
+                   style, neighbor->skin, cut_global);
+
+  const int dim = domain->dimension;
+  if (kernel == KERNEL_LUCY) {
+    if (dim == 3) select_loops<KERNEL_LUCY, 3>(); else select_loops<KERNEL_LUCY, 2>();
+  } else {
+    if (dim == 3) select_loops<KERNEL_WENDLAND_C2, 3>(); else select_loops<KERNEL_WENDLAND_C2, 2>();
+  }
+}
+
+double PairSDPDMelt::init_one(int i, int j)
+{
+  if (!mat_set[i] || !mat_set[j])
+    error->all(FLERR, "pair sdpd/melt: type {} has no material (pair_coeff {} {} rho0 ...)",
+               mat_set[i] ? j : i, mat_set[i] ? j : i, mat_set[i] ? j : i);
+  if (!cut_set[i][j] && i != j) cut[i][j] = 0.5 * (cut[i][i] + cut[j][j]);
+  cut[j][i] = cut[i][j];
+  kern[i][j] = kern[j][i] = kernel_coeffs(kernel, domain->dimension, cut[i][j]);
+
+  const double zi = bulk_flag ? mat[i].zeta : 0.0, zj = bulk_flag ? mat[j].zeta : 0.0;
+  const double eta = harmonic_mean(mat[i].eta, mat[j].eta);
+  const double zeta = harmonic_mean(zi, zj);
+  if (domain->dimension == 3) {
+    acoef[i][j] = friction_a_coeff<3>(eta, zeta);
+    bcoef[i][j] = friction_b_coeff<3>(eta, zeta);
+  } else {
+    acoef[i][j] = friction_a_coeff<2>(eta, zeta);
+    bcoef[i][j] = friction_b_coeff<2>(eta, zeta);
+  }
+  acoef[j][i] = acoef[i][j];
+  bcoef[j][i] = bcoef[i][j];
+  kappa_ij[i][j] = kappa_ij[j][i] =
+      conduction_flag ? harmonic_mean(mat[i].kappa, mat[j].kappa) : 0.0;
+
+  if (eos == EOS_TAYLOR && i == j) {
+    // convexity with the lightest particle of this type is checked per atom in the EOS step
+    if (!std::isfinite(mat[i].alpha))
+      error->all(FLERR, "pair sdpd/melt: alpha of type {} is not finite", i);
+  }
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDMelt::find_entropy()
+{
+  int flag = -1, cols = -1;
+  int index = atom->find_custom(ENTROPY_NAME, flag, cols);
+  if (index < 0) {
+    modify->add_fix(fmt::format("{} all property/atom d_{}", STATE_FIX_ID, ENTROPY_NAME));
+    index = atom->find_custom(ENTROPY_NAME, flag, cols);
+  }
+  if (index < 0 || flag != 1 || cols != 0)
+    error->all(FLERR, "pair sdpd/melt: per-atom property {} must be a double vector (d_{})",
+               ENTROPY_NAME, ENTROPY_NAME);
+  entropy_index = index;
+}
+
+double *PairSDPDMelt::entropy()
+{
+  if (entropy_index < 0 || entropy_index >= atom->ndvector ||
+      atom->dvname[entropy_index] == nullptr || strcmp(atom->dvname[entropy_index], ENTROPY_NAME) != 0)
+    find_entropy();
+  return atom->dvector[entropy_index];
+}
+
+double PairSDPDMelt::particle_mass(int i) const
+{
+  return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+double PairSDPDMelt::internal_energy(int i)
+{
+  const Material &m = mat[atom->type[i]];
+  const double mass = particle_mass(i);
+  const double V = state_valid ? 1.0 / numdens[i] : mass / m.rho0;
+  return eos_energy_any(eos, entropy()[i], V, mass / m.rho0, mass * m.cv, m);
+}
+
+double PairSDPDMelt::entropy_for_temperature(int i, double T) const
+{
+  const Material &m = mat[atom->type[i]];
+  return eos_entropy_for_temperature_any(eos, T, particle_mass(i) * m.cv, m);
+}
+
+void PairSDPDMelt::grow_peratom()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(numdens);
+  memory->destroy(temp);
+  memory->destroy(press);
+  memory->destroy(heat);
+  memory->create(numdens, nmax, "pair:numdens");
+  memory->create(temp, nmax, "pair:temp");
+  memory->create(press, nmax, "pair:press");
+  memory->create(heat, nmax, "pair:heat");
+  state_valid = false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDMelt::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_peratom();
+
+  compute_number_density();
+  compute_thermo_state();
+  comm_stage = STAGE_STATE;
+  comm->forward_comm(this);
+
+  (this->*(evflag ? loop_ev : loop_noev))();
+
+  if (force->newton_pair) {
+    comm_stage = STAGE_HEAT;
+    comm->reverse_comm(this);
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+  state_valid = true;
+}
+
+void PairSDPDMelt::compute_number_density()
+{
+  const int newton = force->newton_pair;
+  const int dim = domain->dimension;
+  if (kernel == KERNEL_LUCY) {
+    if (dim == 3) newton ? density_loop<KERNEL_LUCY, 3, 1>() : density_loop<KERNEL_LUCY, 3, 0>();
+    else newton ? density_loop<KERNEL_LUCY, 2, 1>() : density_loop<KERNEL_LUCY, 2, 0>();
+  } else {
+    if (dim == 3)
+      newton ? density_loop<KERNEL_WENDLAND_C2, 3, 1>() : density_loop<KERNEL_WENDLAND_C2, 3, 0>();
+    else
+      newton ? density_loop<KERNEL_WENDLAND_C2, 2, 1>() : density_loop<KERNEL_WENDLAND_C2, 2, 0>();
+  }
+  if (newton) {
+    comm_stage = STAGE_DENSITY;
+    comm->reverse_comm(this);
+  }
+}
+
+template <int KERNEL, int DIM, int NEWTON> void PairSDPDMelt::density_loop()
+{
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nclear; i++) numdens[i] = 0.0;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double *const cutsqi = cutsq[itype];
+    const KernelCoeffs *const kerni = kern[itype];
+    double di = kerni[itype].wcoef;    // self term: w(0) = 1 for both kernels
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsqi[jtype]) continue;
+      const double w = kernel_w<KERNEL>(std::sqrt(rsq), kerni[jtype]);
+      di += w;
+      if (NEWTON || j < nlocal) numdens[j] += w;
+    }
+    numdens[i] += di;
+  }
+}
+
+void PairSDPDMelt::compute_thermo_state()
+{
+  const double *const S = entropy();
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const Material &m = mat[type[i]];
+    const double mass = particle_mass(i);
+    const double V = 1.0 / numdens[i];
+    const double V0 = mass / m.rho0, C = mass * m.cv;
+    const ThermoState st = eos_state_any(eos, S[i], V, V0, C, m);
+    if (!(st.T > 0.0) || !std::isfinite(st.P))
+      error->one(FLERR,
+                 "pair sdpd/melt: atom {} has temperature {} and pressure {} (entropy {}, volume {}) "
+                 "at step {}: outside the EOS's range",
+                 atom->tag[i], st.T, st.P, S[i], V, update->ntimestep);
+    temp[i] = st.T;
+    press[i] = st.P;
+    if (eflag_either) {
+      const double U = eos_energy_any(eos, S[i], V, V0, C, m);
+      if (eflag_global) eng_vdwl += U;
+      if (eflag_atom) eatom[i] += U;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The pair loop: forces (conservative, dissipative, random) and heat rates T dS/dt
+   (viscous heating, conduction, noise work, Ito term, heat noise).
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int DIM, int NEWTON, int EVFLAG, int NOISE, int COND>
+void PairSDPDMelt::pair_loop()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = atom->f;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const double *const rmass = atom->rmass;
+  const double *const mass = atom->mass;
+  const int nlocal = atom->nlocal;
+  const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
+  for (int i = 0; i < nclear; i++) heat[i] = 0.0;
+
+  const double kB = force->boltz;
+  const double inv_sqrt_dt = NOISE ? 1.0 / std::sqrt(update->dt) : 0.0;
+  const bigint step = update->ntimestep;
+  const uint32_t useed = uint32_t(seed);
+  constexpr int nblock = DIM == 3 ? 2 : 1;
+
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = DIM == 3 ? v[i][2] : 0.0;
+    const double di = numdens[i], Ti = temp[i];
+    const double Pi_d2 = press[i] / (di * di);
+    const double inv_mi = NOISE ? 1.0 / (rmass ? rmass[i] : mass[itype]) : 0.0;
+    const double *const cutsqi = cutsq[itype];
+    const KernelCoeffs *const kerni = kern[itype];
+    const double *const acoefi = acoef[itype];
+    const double *const bcoefi = bcoef[itype];
+    const double *const kappai = kappa_ij[itype];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, qi = 0.0;
+
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsqi[jtype]) continue;
+
+      const double r = std::sqrt(rsq);
+      const double inv_r = 1.0 / r;
+      const double F = kernel_f<KERNEL>(r, kerni[jtype]);
+      const double dj = numdens[j], Tj = temp[j];
+      const double Fdd = F / (di * dj);
+      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
+      const double dvz = DIM == 3 ? vzi - v[j][2] : 0.0;
+      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+      const double ev = ex * dvx + ey * dvy + ez * dvz;
+      const double vv = dvx * dvx + dvy * dvy + dvz * dvz;
+
+      // conservative (eq. 4) and dissipative (eq. 5) forces
+      const double fcons = (Pi_d2 + press[j] / (dj * dj)) * F;
+      const double a = acoefi[jtype] * Fdd, b = bcoefi[jtype] * Fdd;
+      double fx = fcons * dx - a * dvx - b * ev * ex;
+      double fy = fcons * dy - a * dvy - b * ev * ey;
+      double fz = DIM == 3 ? fcons * dz - a * dvz - b * ev * ez : 0.0;
+
+      // heat received by each of i and j; qdiff is added to i and subtracted from j
+      double qsym = viscous_heating(a, b, vv, ev);
+      double qdiff = 0.0;
+      double kappa = 0.0;
+      if (COND) {
+        kappa = kappai[jtype];
+        qdiff = conduction_rate(kappa, Fdd, Ti, Tj);
+      }
+
+      if (NOISE) {
+        double g[4 * nblock];
+        pair_gaussians(useed, step, tag[i], tag[j], nblock, g);
+        symmetrise_noise<DIM>(g);
+        const double theta = pair_theta(Ti, Tj);
+        const double A2 = noise_A2(kB, theta, a);
+        const double B2 = noise_B2<DIM>(kB, theta, a, b);
+        const double e[3] = {ex, ey, ez};
+        double fr[3];
+        random_force<DIM>(std::sqrt(A2), std::sqrt(B2 > 0.0 ? B2 : 0.0), g, e, inv_sqrt_dt, fr);
+        fx += fr[0];
+        fy += fr[1];
+        fz += fr[2];
+        const double inv_mj = 1.0 / (rmass ? rmass[j] : mass[jtype]);
+        qsym += -0.5 * (fr[0] * dvx + fr[1] * dvy + fr[2] * dvz) -
+            0.25 * (inv_mi + inv_mj) * noise_trace<DIM>(A2, B2);
+        if (COND) {
+          const double sign = tag[i] < tag[j] ? 1.0 : -1.0;
+          constexpr int iheat = pair_noise_count<DIM>() - 1;    // the heat-noise normal
+          qdiff += sign * std::sqrt(heat_noise_C2(kB, kappa, Ti, Tj, Fdd)) * g[iheat] * inv_sqrt_dt;
+        }
+      }
+
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      qi += qsym + qdiff;
+      if (NEWTON || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        if (DIM == 3) f[j][2] -= fz;
+        heat[j] += qsym - qdiff;
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    if (DIM == 3) f[i][2] += fzi;
+    heat[i] += qi;
+  }
+}
+
+// Choose the pair-loop instantiation for the current switches.
+template <int KERNEL, int DIM> void PairSDPDMelt::select_loops()
+{
+#define SDPD_LOOP(N, E, R, C) &PairSDPDMelt::pair_loop<KERNEL, DIM, N, E, R, C>
+  static const PairLoop table[2][2][2][2] = {
+      {{{SDPD_LOOP(0, 0, 0, 0), SDPD_LOOP(0, 0, 0, 1)}, {SDPD_LOOP(0, 0, 1, 0), SDPD_LOOP(0, 0, 1, 1)}},
+       {{SDPD_LOOP(0, 1, 0, 0), SDPD_LOOP(0, 1, 0, 1)}, {SDPD_LOOP(0, 1, 1, 0), SDPD_LOOP(0, 1, 1, 1)}}},
+      {{{SDPD_LOOP(1, 0, 0, 0), SDPD_LOOP(1, 0, 0, 1)}, {SDPD_LOOP(1, 0, 1, 0), SDPD_LOOP(1, 0, 1, 1)}},
+       {{SDPD_LOOP(1, 1, 0, 0), SDPD_LOOP(1, 1, 0, 1)}, {SDPD_LOOP(1, 1, 1, 0), SDPD_LOOP(1, 1, 1, 1)}}}};
+#undef SDPD_LOOP
+  const int n = force->newton_pair ? 1 : 0;
+  loop_noev = table[n][0][noise_flag][conduction_flag];
+  loop_ev = table[n][1][noise_flag][conduction_flag];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSDPDMelt::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  const double *const *const v = atom->v;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = numdens[j];
+    buf[m++] = temp[j];
+    buf[m++] = press[j];
+    buf[m++] = v[j][0];
+    buf[m++] = v[j][1];
+    buf[m++] = v[j][2];
+  }
+  return m;
+}
+
+void PairSDPDMelt::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *const *const v = atom->v;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    numdens[i] = buf[m++];
+    temp[i] = buf[m++];
+    press[i] = buf[m++];
+    v[i][0] = buf[m++];
+    v[i][1] = buf[m++];
+    v[i][2] = buf[m++];
+  }
+}
+
+int PairSDPDMelt::pack_reverse_comm(int n, int first, double *buf)
+{
+  const double *const src = comm_stage == STAGE_DENSITY ? numdens : heat;
+  for (int k = 0; k < n; k++) buf[k] = src[first + k];
+  return n;
+}
+
+void PairSDPDMelt::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  double *const dst = comm_stage == STAGE_DENSITY ? numdens : heat;
+  for (int k = 0; k < n; k++) dst[list[k]] += buf[k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDMelt::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&mat_set[i], sizeof(int), 1, fp);
+    if (mat_set[i]) fwrite(&mat[i], sizeof(Material), 1, fp);
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      fwrite(&cut_set[i][j], sizeof(int), 1, fp);
+      fwrite(&cut[i][j], sizeof(double), 1, fp);
+    }
+  }
+}
+
+void PairSDPDMelt::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &mat_set[i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&mat_set[i], 1, MPI_INT, 0, world);
+    if (mat_set[i]) {
+      if (me == 0) utils::sfread(FLERR, &mat[i], sizeof(Material), 1, fp, nullptr, error);
+      MPI_Bcast(&mat[i], sizeof(Material), MPI_BYTE, 0, world);
+    }
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) {
+        utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &cut_set[i][j], sizeof(int), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &cut[i][j], sizeof(double), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(&cut_set[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(&cut[i][j], 1, MPI_DOUBLE, 0, world);
+    }
+  }
+}
+
+void PairSDPDMelt::write_restart_settings(FILE *fp)
+{
+  fwrite(&cut_global, sizeof(double), 1, fp);
+  const int flags[7] = {kernel, eos, seed, noise_flag, conduction_flag, bulk_flag, zeta_cap_flag};
+  fwrite(flags, sizeof(int), 7, fp);
+}
+
+void PairSDPDMelt::read_restart_settings(FILE *fp)
+{
+  int flags[7];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), 7, fp, nullptr, error);
+  }
+  MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(flags, 7, MPI_INT, 0, world);
+  kernel = flags[0];
+  eos = flags[1];
+  seed = flags[2];
+  noise_flag = flags[3];
+  conduction_flag = flags[4];
+  bulk_flag = flags[5];
+  zeta_cap_flag = flags[6];
+}
+
+void PairSDPDMelt::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fmt::print(fp, "{}", i);
+    for (int k = 0; k < n_material_keywords; k++)
+      fmt::print(fp, " {} {:.17g}", material_keywords[k], *material_field(mat[i], k));
+    fmt::print(fp, " cut {:.17g}\n", cut[i][i]);
+  }
+}
+
+void PairSDPDMelt::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fmt::print(fp, "{} {}", i, j);
+      if (i == j)
+        for (int k = 0; k < n_material_keywords; k++)
+          fmt::print(fp, " {} {:.17g}", material_keywords[k], *material_field(mat[i], k));
+      fmt::print(fp, " cut {:.17g}\n", cut[i][j]);
+    }
+}
+
+void *PairSDPDMelt::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "cut") == 0) return (void *) cut;
+  dim = 0;
+  if (strcmp(name, "cut_global") == 0) return (void *) &cut_global;
+  return nullptr;
+}
+
+double PairSDPDMelt::memory_usage()
+{
+  return Pair::memory_usage() + 4.0 * nmax * sizeof(double);
+}

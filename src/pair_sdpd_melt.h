@@ -1,0 +1,105 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-melt: pair_style sdpd/melt, non-isothermal smoothed dissipative particle dynamics
+   (Espanol & Revenga, Phys. Rev. E 67, 026705, 2003) with per-particle entropy.
+
+   compute() = number density (kernel sum) -> EOS (T, P) -> forward ghosts -> one pair loop
+   for forces and heat rates -> reverse heat.  The pair loop is a template over the switches
+   (dimension, kernel, newton, energy/virial, noise, conduction), chosen once in init_style().
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_SDPD_MELT_H
+#define LMP_PAIR_SDPD_MELT_H
+
+#include "pair.h"
+#include "sdpd_eos.h"
+#include "sdpd_kernels.h"
+
+namespace LAMMPS_NS {
+
+class PairSDPDMelt : public Pair {
+ public:
+  PairSDPDMelt(class LAMMPS *);
+  ~PairSDPDMelt() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // ---- used by the fixes and computes of this package --------------------------------------
+  // Per-atom results of the last compute(), indexed like atom->x (owned atoms valid).
+  const double *number_density() const { return numdens; }
+  const double *temperature() const { return temp; }
+  const double *pressure() const { return press; }
+  const double *heat_rate() const { return heat; }    // T dS/dt of owned atoms
+  // Per-atom entropy (fix property/atom vector d_sdpd_entropy); created on first use.
+  double *entropy();
+  double particle_mass(int i) const;
+  const SDPDMelt::Material &material(int type) const { return mat[type]; }
+  int eos_kind() const { return eos; }
+  // Internal energy U(S, V) of owned atom i, with V from the last compute().
+  double internal_energy(int i);
+  // Entropy that gives owned atom i the temperature T (at its rest volume).
+  double entropy_for_temperature(int i, double T) const;
+  bool has_state() const { return state_valid; }
+
+  // ID and per-atom name of the fix property/atom that holds the entropy.
+  static constexpr const char *STATE_FIX_ID = "sdpd_state";
+  static constexpr const char *ENTROPY_NAME = "sdpd_entropy";
+
+ protected:
+  // settings
+  double cut_global;
+  int kernel, eos, seed;
+  int noise_flag, conduction_flag, bulk_flag, zeta_cap_flag;
+
+  // per type and per type pair
+  SDPDMelt::Material *mat;    // [ntypes+1]
+  int *mat_set;               // [ntypes+1]
+  double **cut;    // cutsq is Pair::cutsq
+  int **cut_set;
+  SDPDMelt::KernelCoeffs **kern;
+  // friction coefficients per type pair: a = acoef Fdd, b = bcoef Fdd, kappa_ij
+  double **acoef, **bcoef, **kappa_ij;
+
+  // per atom (owned + ghost)
+  int nmax;
+  double *numdens, *temp, *press, *heat;
+  int entropy_index;
+  int comm_stage;
+  bool state_valid;
+
+  using PairLoop = void (PairSDPDMelt::*)();
+  PairLoop loop_ev, loop_noev;
+
+  void allocate();
+  void grow_peratom();
+  void compute_number_density();
+  void compute_thermo_state();
+  void find_entropy();
+
+  template <int KERNEL, int DIM, int NEWTON> void density_loop();
+  template <int KERNEL, int DIM, int NEWTON, int EVFLAG, int NOISE, int COND> void pair_loop();
+  template <int KERNEL, int DIM> void select_loops();
+
+  void parse_coeff_keywords(int, char **, SDPDMelt::Material &, int &, double &, int &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,61 @@
+/* ----------------------------------------------------------------------
+   sdpd-melt plugin: registers the package's styles with LAMMPS.
+   Auto-loaded when its folder is in LAMMPS_PLUGIN_PATH, or: plugin load sdpdmeltplugin.so
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "compute_sdpd_melt_atom.h"
+#include "compute_sdpd_melt_energy.h"
+#include "fix_sdpd_melt_nve.h"
+#include "pair_sdpd_melt.h"
+#include "sdpd_melt_temperature.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+Pair *pair_creator(LAMMPS *lmp) { return new PairSDPDMelt(lmp); }
+Fix *fix_nve_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltNVE(lmp, narg, arg); }
+Compute *compute_atom_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeSDPDMeltAtom(lmp, narg, arg);
+}
+Compute *compute_energy_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeSDPDMeltEnergy(lmp, narg, arg);
+}
+Command *temperature_creator(LAMMPS *lmp) { return new SDPDMeltTemperature(lmp); }
+
+void add(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style, const char *name,
+         const char *info, void *creator, bool v2)
+{
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = style;
+  plugin.name = name;
+  plugin.info = info;
+  plugin.author = "sdpd-melt developers";
+  if (v2)
+    plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+  else
+    plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
+  plugin.handle = handle;
+  (*reg)(&plugin, lmp);
+}
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto reg = (lammpsplugin_regfunc) regfunc;
+  add(reg, lmp, handle, "pair", "sdpd/melt", "non-isothermal SDPD with entropy (sdpd-melt)",
+      (void *) &pair_creator, false);
+  add(reg, lmp, handle, "fix", "sdpd/melt/nve", "velocity-Verlet for x, v and entropy (sdpd-melt)",
+      (void *) &fix_nve_creator, true);
+  add(reg, lmp, handle, "compute", "sdpd/melt/atom", "per-atom SDPD state (sdpd-melt)",
+      (void *) &compute_atom_creator, true);
+  add(reg, lmp, handle, "compute", "sdpd/melt/energy", "SDPD total energy and entropy (sdpd-melt)",
+      (void *) &compute_energy_creator, true);
+  add(reg, lmp, handle, "command", "sdpd/melt/temperature",
+      "set entropy from a temperature (sdpd-melt)", (void *) &temperature_creator, false);
+}
