@@ -23,6 +23,7 @@ class FixSDPDMeltNVE : public Fix {
   FixSDPDMeltNVE(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
   void reset_dt() override;
@@ -30,7 +31,8 @@ class FixSDPDMeltNVE : public Fix {
  protected:
   class PairSDPDMelt *pair;
   double dtv, dtf, dth;
-  void kick();
+  bool fresh_compute;
+  void kick(double booking);
 };
 
 }    // namespace LAMMPS_NS

@@ -68,7 +68,7 @@ bool yes_no(const char *style, const char *key, const char *value, Error *error)
 PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
     Pair(lmp), mat(nullptr), mat_set(nullptr), cut(nullptr), cut_set(nullptr),
     kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), nmax(0), numdens(nullptr),
-    temp(nullptr), press(nullptr), heat(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
+    temp(nullptr), press(nullptr), heat(nullptr), fnc(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
     state_valid(false), loop_ev(nullptr), loop_noev(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_melt);
@@ -76,7 +76,7 @@ PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
   restartinfo = 1;
   writedata = 1;
   comm_forward = 6;
-  comm_reverse = 1;
+  comm_reverse = 4;
   cut_global = 0.0;
   kernel = KERNEL_WENDLAND_C2;
   eos = EOS_SEPARABLE;
@@ -94,6 +94,7 @@ PairSDPDMelt::~PairSDPDMelt()
   memory->destroy(temp);
   memory->destroy(press);
   memory->destroy(heat);
+  memory->destroy(fnc);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cut);
@@ -431,6 +432,13 @@ double PairSDPDMelt::internal_energy(int i)
   return eos_energy_any(eos, entropy()[i], V, mass / m.rho0, mass * m.cv, m);
 }
 
+double PairSDPDMelt::entropy_after_heat(int i, double S, double Q) const
+{
+  const Material &m = mat[atom->type[i]];
+  const double mass = particle_mass(i);
+  return entropy_after_heat_any(eos, S, Q, 1.0 / numdens[i], mass / m.rho0, mass * m.cv, m);
+}
+
 double PairSDPDMelt::entropy_for_temperature(int i, double T) const
 {
   const Material &m = mat[atom->type[i]];
@@ -445,10 +453,12 @@ void PairSDPDMelt::grow_peratom()
   memory->destroy(temp);
   memory->destroy(press);
   memory->destroy(heat);
+  memory->destroy(fnc);
   memory->create(numdens, nmax, "pair:numdens");
   memory->create(temp, nmax, "pair:temp");
   memory->create(press, nmax, "pair:press");
   memory->create(heat, nmax, "pair:heat");
+  memory->create(fnc, nmax, 3, "pair:fnc");
   state_valid = false;
 }
 
@@ -573,7 +583,7 @@ void PairSDPDMelt::pair_loop()
   const double *const mass = atom->mass;
   const int nlocal = atom->nlocal;
   const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nclear; i++) heat[i] = 0.0;
+  for (int i = 0; i < nclear; i++) heat[i] = fnc[i][0] = fnc[i][1] = fnc[i][2] = 0.0;
 
   const double kB = force->boltz;
   const double inv_sqrt_dt = NOISE ? 1.0 / std::sqrt(update->dt) : 0.0;
@@ -593,13 +603,13 @@ void PairSDPDMelt::pair_loop()
     const double vxi = v[i][0], vyi = v[i][1], vzi = DIM == 3 ? v[i][2] : 0.0;
     const double di = numdens[i], Ti = temp[i];
     const double Pi_d2 = press[i] / (di * di);
-    const double inv_mi = NOISE ? 1.0 / (rmass ? rmass[i] : mass[itype]) : 0.0;
     const double *const cutsqi = cutsq[itype];
     const KernelCoeffs *const kerni = kern[itype];
     const double *const acoefi = acoef[itype];
     const double *const bcoefi = bcoef[itype];
     const double *const kappai = kappa_ij[itype];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, qi = 0.0;
+    double gxi = 0.0, gyi = 0.0, gzi = 0.0;    // non-conservative part of the force
 
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -625,9 +635,9 @@ void PairSDPDMelt::pair_loop()
       // conservative (eq. 4) and dissipative (eq. 5) forces
       const double fcons = (Pi_d2 + press[j] / (dj * dj)) * F;
       const double a = acoefi[jtype] * Fdd, b = bcoefi[jtype] * Fdd;
-      double fx = fcons * dx - a * dvx - b * ev * ex;
-      double fy = fcons * dy - a * dvy - b * ev * ey;
-      double fz = DIM == 3 ? fcons * dz - a * dvz - b * ev * ez : 0.0;
+      double gx = -a * dvx - b * ev * ex;
+      double gy = -a * dvy - b * ev * ey;
+      double gz = DIM == 3 ? -a * dvz - b * ev * ez : 0.0;
 
       // heat received by each of i and j; qdiff is added to i and subtracted from j
       double qsym = viscous_heating(a, b, vv, ev);
@@ -648,12 +658,11 @@ void PairSDPDMelt::pair_loop()
         const double e[3] = {ex, ey, ez};
         double fr[3];
         random_force<DIM>(std::sqrt(A2), std::sqrt(B2 > 0.0 ? B2 : 0.0), g, e, inv_sqrt_dt, fr);
-        fx += fr[0];
-        fy += fr[1];
-        fz += fr[2];
-        const double inv_mj = 1.0 / (rmass ? rmass[j] : mass[jtype]);
-        qsym += -0.5 * (fr[0] * dvx + fr[1] * dvy + fr[2] * dvz) -
-            0.25 * (inv_mi + inv_mj) * noise_trace<DIM>(A2, B2);
+        gx += fr[0];
+        gy += fr[1];
+        gz += fr[2];
+        // noise work; the Ito drift is booked per atom by fix sdpd/melt/nve (see kick())
+        qsym += -0.5 * (fr[0] * dvx + fr[1] * dvy + fr[2] * dvz);
         if (COND) {
           const double sign = tag[i] < tag[j] ? 1.0 : -1.0;
           constexpr int iheat = pair_noise_count<DIM>() - 1;    // the heat-noise normal
@@ -661,14 +670,22 @@ void PairSDPDMelt::pair_loop()
         }
       }
 
+      const double fx = fcons * dx + gx, fy = fcons * dy + gy;
+      const double fz = DIM == 3 ? fcons * dz + gz : 0.0;
       fxi += fx;
       fyi += fy;
       fzi += fz;
+      gxi += gx;
+      gyi += gy;
+      gzi += gz;
       qi += qsym + qdiff;
       if (NEWTON || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         if (DIM == 3) f[j][2] -= fz;
+        fnc[j][0] -= gx;
+        fnc[j][1] -= gy;
+        if (DIM == 3) fnc[j][2] -= gz;
         heat[j] += qsym - qdiff;
       }
       if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
@@ -677,6 +694,9 @@ void PairSDPDMelt::pair_loop()
     f[i][1] += fyi;
     if (DIM == 3) f[i][2] += fzi;
     heat[i] += qi;
+    fnc[i][0] += gxi;
+    fnc[i][1] += gyi;
+    if (DIM == 3) fnc[i][2] += gzi;
   }
 }
 
@@ -729,15 +749,34 @@ void PairSDPDMelt::unpack_forward_comm(int n, int first, double *buf)
 
 int PairSDPDMelt::pack_reverse_comm(int n, int first, double *buf)
 {
-  const double *const src = comm_stage == STAGE_DENSITY ? numdens : heat;
-  for (int k = 0; k < n; k++) buf[k] = src[first + k];
-  return n;
+  if (comm_stage == STAGE_DENSITY) {
+    for (int k = 0; k < n; k++) buf[k] = numdens[first + k];
+    return n;
+  }
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = heat[i];
+    buf[m++] = fnc[i][0];
+    buf[m++] = fnc[i][1];
+    buf[m++] = fnc[i][2];
+  }
+  return m;
 }
 
 void PairSDPDMelt::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *const dst = comm_stage == STAGE_DENSITY ? numdens : heat;
-  for (int k = 0; k < n; k++) dst[list[k]] += buf[k];
+  if (comm_stage == STAGE_DENSITY) {
+    for (int k = 0; k < n; k++) numdens[list[k]] += buf[k];
+    return;
+  }
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    heat[j] += buf[m++];
+    fnc[j][0] += buf[m++];
+    fnc[j][1] += buf[m++];
+    fnc[j][2] += buf[m++];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -839,5 +878,5 @@ void *PairSDPDMelt::extract(const char *name, int &dim)
 
 double PairSDPDMelt::memory_usage()
 {
-  return Pair::memory_usage() + 4.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + 7.0 * nmax * sizeof(double);
 }

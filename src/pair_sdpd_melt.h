@@ -47,6 +47,8 @@ class PairSDPDMelt : public Pair {
   const double *temperature() const { return temp; }
   const double *pressure() const { return press; }
   const double *heat_rate() const { return heat; }    // T dS/dt of owned atoms
+  // dissipative + random part of the pair force on owned atoms (for the integrator's booking)
+  const double *const *nonconservative_force() const { return fnc; }
   // Per-atom entropy (fix property/atom vector d_sdpd_entropy); created on first use.
   double *entropy();
   double particle_mass(int i) const;
@@ -56,6 +58,8 @@ class PairSDPDMelt : public Pair {
   double internal_energy(int i);
   // Entropy that gives owned atom i the temperature T (at its rest volume).
   double entropy_for_temperature(int i, double T) const;
+  // Entropy of owned atom i after it receives the heat Q at its current volume: U rises by Q.
+  double entropy_after_heat(int i, double S, double Q) const;
   bool has_state() const { return state_valid; }
 
   // ID and per-atom name of the fix property/atom that holds the entropy.
@@ -80,6 +84,7 @@ class PairSDPDMelt : public Pair {
   // per atom (owned + ghost)
   int nmax;
   double *numdens, *temp, *press, *heat;
+  double **fnc;
   int entropy_index;
   int comm_stage;
   bool state_valid;

@@ -121,6 +121,33 @@ template <int EOS> inline double eos_entropy_for_temperature(double T, double C,
   return C * std::log(T / mat.T0);
 }
 
+// Entropy after atom receives the heat Q (energy) at fixed volume, chosen so that the internal
+// energy rises by exactly Q: U(S + dS, V) - U(S, V) = Q.  Returns NaN when Q would take away
+// more than the particle's thermal energy (a time step far beyond the thermal limit).
+template <int EOS>
+inline double entropy_after_heat(double S, double Q, double V, double V0, double C,
+                                 const Material &mat)
+{
+  if (EOS == EOS_TAYLOR) {
+    // T dS + T0 dS^2 / (2C) = Q, with T the temperature at (S, V)
+    const double T = eos_state<EOS_TAYLOR>(S, V, V0, C, mat).T;
+    const double disc = T * T + 2.0 * mat.T0 * Q / C;
+    if (!(disc >= 0.0)) return std::nan("");
+    return S + 2.0 * Q / (T + std::sqrt(disc));    // the stable root of the quadratic
+  }
+  // C T0 (exp((S + dS)/C) - exp(S/C)) = Q
+  const double x = Q / (C * separable_temperature(S, C, mat.T0));
+  if (!(x > -1.0)) return std::nan("");
+  return S + C * std::log1p(x);
+}
+
+inline double entropy_after_heat_any(int eos, double S, double Q, double V, double V0, double C,
+                                     const Material &mat)
+{
+  if (eos == EOS_TAYLOR) return entropy_after_heat<EOS_TAYLOR>(S, Q, V, V0, C, mat);
+  return entropy_after_heat<EOS_SEPARABLE>(S, Q, V, V0, C, mat);
+}
+
 inline ThermoState eos_state_any(int eos, double S, double V, double V0, double C,
                                  const Material &mat)
 {
