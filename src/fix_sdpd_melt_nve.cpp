@@ -5,23 +5,40 @@
 #include "fix_sdpd_melt_nve.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true)
+    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true), kick_state(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "fix {} takes no arguments after the style (got {})", style, narg - 3);
   dynamic_group_allow = 1;
   time_integrate = 1;
+  restart_peratom = 1;
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nmax; i++) kick_state[i][0] = -1.0;
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixSDPDMeltNVE::~FixSDPDMeltNVE()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(kick_state);
 }
 
 int FixSDPDMeltNVE::setmask()
@@ -105,10 +122,133 @@ void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
 void FixSDPDMeltNVE::final_integrate()
 {
   kick(1.0 / 8.0);
+  save_kick_state();
 }
 
-// After the set-up compute the velocities are those the pair saw.
+// After the set-up compute the velocities are those the pair saw, unless the state of the last
+// step is restored: then the run goes on exactly as if it had not stopped.
 void FixSDPDMeltNVE::setup(int /*vflag*/)
 {
-  fresh_compute = true;
+  fresh_compute = !restore_kick_state();
+}
+
+/* ----------------------------------------------------------------------
+   Velocity Verlet with velocity-dependent forces: the forces of step n were computed with the
+   half-kicked velocities, so a set-up compute with the full-step velocities (a new run, or a
+   run from a restart file) would change the trajectory.  The forces, heat rates and the x, v
+   they belong to are kept per atom; when x and v are still the same at set-up, they are used.
+------------------------------------------------------------------------- */
+
+void FixSDPDMeltNVE::save_kick_state()
+{
+  const double *const *const f = atom->f;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const double *const *const g = pair->nonconservative_force();
+  const double *const q = pair->heat_rate();
+  const int *const mask = atom->mask;
+  const double step = (double) update->ntimestep;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *k = kick_state[i];
+    if (!(mask[i] & groupbit)) {
+      k[0] = -1.0;
+      continue;
+    }
+    k[0] = step;
+    for (int d = 0; d < 3; d++) {
+      k[1 + d] = f[i][d];
+      k[4 + d] = g[i][d];
+      k[8 + d] = x[i][d];
+      k[11 + d] = v[i][d];
+    }
+    k[7] = q[i];
+  }
+}
+
+bool FixSDPDMeltNVE::restore_kick_state()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const int *const mask = atom->mask;
+  const double step = (double) update->ntimestep;
+  // positions may have been wrapped into the periodic box since they were saved
+  const double tol = 1e-12 * (domain->xprd + domain->yprd + domain->zprd);
+  int ok = 1, count = 0;
+  for (int i = 0; i < atom->nlocal && ok; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *k = kick_state[i];
+    double dx[3] = {x[i][0] - k[8], x[i][1] - k[9], x[i][2] - k[10]};
+    domain->minimum_image(dx);
+    ok = k[0] == step && std::fabs(dx[0]) <= tol && std::fabs(dx[1]) <= tol &&
+        std::fabs(dx[2]) <= tol && v[i][0] == k[11] && v[i][1] == k[12] && v[i][2] == k[13];
+    count++;
+  }
+  int all_ok = 0, all_count = 0;
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, world);
+  MPI_Allreduce(&count, &all_count, 1, MPI_INT, MPI_SUM, world);
+  if (!all_ok || all_count == 0) return false;
+
+  double *const *const f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *k = kick_state[i];
+    for (int d = 0; d < 3; d++) f[i][d] = k[1 + d];
+    pair->restore_kick(i, k[7], k + 4);
+  }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix {}: continuing with the forces and heat rates of step {}\n", style,
+                   update->ntimestep);
+  return true;
+}
+
+void FixSDPDMeltNVE::grow_arrays(int nmax)
+{
+  memory->grow(kick_state, nmax, NKICK, "sdpd/melt/nve:kick_state");
+}
+
+void FixSDPDMeltNVE::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(kick_state[j], kick_state[i], NKICK * sizeof(double));
+}
+
+int FixSDPDMeltNVE::pack_exchange(int i, double *buf)
+{
+  memcpy(buf, kick_state[i], NKICK * sizeof(double));
+  return NKICK;
+}
+
+int FixSDPDMeltNVE::unpack_exchange(int nlocal, double *buf)
+{
+  memcpy(kick_state[nlocal], buf, NKICK * sizeof(double));
+  return NKICK;
+}
+
+int FixSDPDMeltNVE::pack_restart(int i, double *buf)
+{
+  buf[0] = NKICK + 1;    // other fixes skip over this many values
+  memcpy(buf + 1, kick_state[i], NKICK * sizeof(double));
+  return NKICK + 1;
+}
+
+void FixSDPDMeltNVE::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  memcpy(kick_state[nlocal], &extra[nlocal][m + 1], NKICK * sizeof(double));
+}
+
+int FixSDPDMeltNVE::size_restart(int /*nlocal*/)
+{
+  return NKICK + 1;
+}
+
+int FixSDPDMeltNVE::maxsize_restart()
+{
+  return NKICK + 1;
+}
+
+double FixSDPDMeltNVE::memory_usage()
+{
+  return (double) atom->nmax * NKICK * sizeof(double);
 }

@@ -21,6 +21,7 @@ namespace LAMMPS_NS {
 class FixSDPDMeltNVE : public Fix {
  public:
   FixSDPDMeltNVE(class LAMMPS *, int, char **);
+  ~FixSDPDMeltNVE() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
@@ -28,11 +29,27 @@ class FixSDPDMeltNVE : public Fix {
   void final_integrate() override;
   void reset_dt() override;
 
+  // per-atom kick state of the last step, carried by exchanges and restart files
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
  protected:
   class PairSDPDMelt *pair;
   double dtv, dtf, dth;
   bool fresh_compute;
+  // [0] timestep, [1-3] force, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v
+  static constexpr int NKICK = 14;
+  double **kick_state;
   void kick(double booking);
+  void save_kick_state();
+  bool restore_kick_state();
 };
 
 }    // namespace LAMMPS_NS

@@ -61,6 +61,14 @@ class PairSDPDMelt : public Pair {
   // Entropy of owned atom i after it receives the heat Q at its current volume: U rises by Q.
   double entropy_after_heat(int i, double S, double Q) const;
   bool has_state() const { return state_valid; }
+  // Put back the heat rate and non-conservative force of owned atom i (exact continuation).
+  void restore_kick(int i, double q, const double *g)
+  {
+    heat[i] = q;
+    fnc[i][0] = g[0];
+    fnc[i][1] = g[1];
+    fnc[i][2] = g[2];
+  }
 
   // ID and per-atom name of the fix property/atom that holds the entropy.
   static constexpr const char *STATE_FIX_ID = "sdpd_state";

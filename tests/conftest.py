@@ -1,0 +1,42 @@
+"""Shared fixtures: run LAMMPS decks from tests/decks with the built LAMMPS and plugin."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import pytest
+
+from sdpdmelt.logfile import read_dump
+from sdpdmelt.paths import check_built
+from sdpdmelt.runner import RunResult, run
+
+DECKS = Path(__file__).parent / "decks"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _built() -> None:
+    check_built()
+
+
+RunDeck = Callable[..., RunResult]
+
+
+@pytest.fixture
+def run_deck(tmp_path: Path) -> RunDeck:
+    """run_deck("box.lmp", np=2, name="x", newton="off", ...) -> RunResult, in tmp_path/name."""
+
+    def _run(deck: str, np: int = 1, name: str = "run", **variables: object) -> RunResult:
+        workdir = tmp_path / name
+        workdir.mkdir(parents=True, exist_ok=True)
+        return run(DECKS / deck, np=np, variables={k: str(v) for k, v in variables.items()},
+                   workdir=workdir, log=workdir / "log.lammps", timeout=600)
+
+    return _run
+
+
+def last_frame(path: Path) -> dict[str, np.ndarray]:
+    """Columns of the last frame of a text dump, sorted by atom id."""
+    frames = read_dump(path)
+    assert frames, f"no frames in {path}"
+    return frames[-1][1]

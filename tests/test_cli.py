@@ -1,0 +1,335 @@
+"""Tests of the sdpdmelt package: log/dump readers, runner and CLI."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sdpdmelt import cli
+from sdpdmelt.errors import LammpsError, SdpdMeltError
+from sdpdmelt.logfile import find_errors, parse_thermo, read_dump, read_thermo
+from sdpdmelt.paths import check_built, lmp_executable, plugin_dir, repo_root, run_env
+from sdpdmelt.runner import build_command, count_run_steps, run
+
+DECKS = Path(__file__).resolve().parent / "decks"
+TINY = DECKS / "cli_tiny.lmp"
+
+
+def _built() -> bool:
+    try:
+        check_built()
+    except SdpdMeltError:
+        return False
+    return True
+
+
+needs_lammps = pytest.mark.skipif(not _built(), reason="LAMMPS/plugin not built (bash scripts/build.sh)")
+needs_mpi = pytest.mark.skipif(shutil.which("mpirun") is None, reason="mpirun not found")
+
+SYNTHETIC_LOG = """\
+LAMMPS (4 Feb 2025)
+units lj
+thermo 10
+run 20
+Per MPI rank memory allocation (min/avg/max) = 3.098 | 3.098 | 3.098 Mbytes
+   Step          Temp          E_pair         TotEng         Press
+         0   1             -6.3647465     -4.8786354     -5.416374
+        10   0.85885552    -6.1434791     -4.8671243     -4.1432631
+WARNING: Something odd happened (src/thermo.cpp:123)
+        20   0.4445093     -5.5208864     -4.8602962     -1.1874069
+Loop time of 0.0033117 on 1 procs for 20 steps with 108 atoms
+
+Performance: 6522333.860 tau/day, 15097.995 timesteps/s
+Total # of neighbors = 3898
+WARNING: Between runs (src/run.cpp:1)
+thermo_style custom step temp c_st[2] v_ratio
+run 30
+Per MPI rank memory allocation (min/avg/max) = 4.353 | 4.353 | 4.353 Mbytes
+   Step          Temp          c_st[2]        v_ratio
+        20   0.4783253     12.5           -nan
+        30   0.52985796    13.0           0.5
+WARNING: Inside the second run
+        40   0.50705519    13.5           0.25
+        50   0.51          14             0.2
+        60   0.5
+"""
+
+SYNTHETIC_DUMP = """\
+ITEM: TIMESTEP
+0
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS pp pp pp
+0.0 5.0
+0.0 5.0
+0.0 5.0
+ITEM: ATOMS id type x y z c_st[2]
+3 2 3.0 3.1 3.2 30.5
+1 1 1.0 1.1 1.2 10.5
+2 1 2.0 2.1 2.2 20.5
+ITEM: TIMESTEP
+100
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS xy xz yz pp pp pp
+0.0 5.0 0.1
+0.0 5.0 0.0
+0.0 5.0 0.0
+ITEM: ATOMS id type x y z c_st[2]
+2 1 2.5 2.1 2.2 21.5
+1 1 1.5 1.1 1.2 11.5
+3 2 3.5 3.1 3.2 31.5
+ITEM: TIMESTEP
+200
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS pp pp pp
+0.0 5.0
+0.0 5.0
+0.0 5.0
+ITEM: ATOMS id type x y z c_st[2]
+1 1 1.5 1.1 1.2 11.5
+"""
+
+
+# --------------------------------------------------------------------------- logfile
+
+def test_read_thermo_two_blocks_with_warnings(tmp_path: Path) -> None:
+    log = tmp_path / "log.synthetic"
+    log.write_text(SYNTHETIC_LOG)
+    blocks = read_thermo(log)
+    assert len(blocks) == 2
+    first, second = blocks
+    assert list(first) == ["Step", "Temp", "E_pair", "TotEng", "Press"]
+    assert first["Step"].tolist() == [0, 10, 20]
+    assert first["Step"].dtype == np.int64
+    np.testing.assert_allclose(first["Press"], [-5.416374, -4.1432631, -1.1874069])
+    assert list(second) == ["Step", "Temp", "c_st[2]", "v_ratio"]
+    # truncated final block (no "Loop time", cut-off last row): complete rows kept
+    assert second["Step"].tolist() == [20, 30, 40, 50]
+    assert np.isnan(second["v_ratio"][0])
+    np.testing.assert_allclose(second["c_st[2]"], [12.5, 13.0, 13.5, 14.0])
+
+
+def test_parse_thermo_partial_last_row_and_custom_header() -> None:
+    text = (
+        "Per MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n"
+        "   Time   Temp   PotEng\n"
+        "   0.0    1.0    -6.0\n"
+        "   0.5    0.9    -5.9\n"
+        "   1.0    0.8"  # cut off mid-line
+    )
+    (block,) = parse_thermo(text)
+    assert block["Time"].tolist() == [0.0, 0.5]
+    assert block["PotEng"].tolist() == [-6.0, -5.9]
+
+
+def test_parse_thermo_yaml() -> None:
+    text = (
+        "---\nkeywords: ['Step', 'Temp', 'PotEng', ]\ndata:\n"
+        "  - [0, 1.5, -6.2, ]\n  - [10, 1.25, -6.1, ]\n...\n"
+        "Loop time of 0.1 on 1 procs for 10 steps with 108 atoms\n"
+    )
+    (block,) = parse_thermo(text)
+    assert block["Step"].tolist() == [0, 10]
+    assert block["Temp"].tolist() == [1.5, 1.25]
+
+
+def test_find_errors() -> None:
+    text = (
+        "LAMMPS (4 Feb 2025)\n"
+        "foo bar\n"
+        "ERROR: Unknown command: foo bar (src/input.cpp:314)\n"
+        "Last input line: foo bar\n"
+        "WARNING: not an error\n"
+        "ERROR on proc 1: Out of range atoms (src/comm.cpp:10)\n"
+        "ERROR: Unknown command: foo bar (src/input.cpp:314)\n"
+        "print 'no ERROR here'\n"
+    )
+    assert find_errors(text) == [
+        "ERROR: Unknown command: foo bar (src/input.cpp:314)",
+        "ERROR on proc 1: Out of range atoms (src/comm.cpp:10)",
+    ]
+    assert find_errors("all fine\n") == []
+
+
+def test_read_dump(tmp_path: Path) -> None:
+    dump = tmp_path / "dump.txt"
+    dump.write_text(SYNTHETIC_DUMP)
+    frames = read_dump(dump)
+    assert [t for t, _ in frames] == [0, 100]  # truncated third frame dropped
+    step, data = frames[0]
+    assert list(data) == ["id", "type", "x", "y", "z", "c_st[2]"]
+    assert data["id"].tolist() == [1, 2, 3]
+    assert data["id"].dtype == np.int64
+    assert data["type"].tolist() == [1, 1, 2]
+    np.testing.assert_allclose(data["c_st[2]"], [10.5, 20.5, 30.5])
+    np.testing.assert_allclose(frames[1][1]["x"], [1.5, 2.5, 3.5])
+
+
+# --------------------------------------------------------------------------- paths / deck scanning
+
+def test_paths(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    assert (repo_root() / "python" / "sdpdmelt" / "paths.py").is_file()
+    monkeypatch.setenv("SDPDMELT_LMP", str(tmp_path / "nolmp"))
+    monkeypatch.setenv("LAMMPS_PLUGIN_PATH", str(tmp_path))
+    assert lmp_executable() == tmp_path / "nolmp"
+    assert plugin_dir() == tmp_path
+    env = run_env()
+    assert env["LAMMPS_PLUGIN_PATH"] == str(tmp_path)
+    assert env["OMPI_MCA_rmaps_base_oversubscribe"] == "1"
+    with pytest.raises(SdpdMeltError, match="bash scripts/build.sh") as info:
+        check_built()
+    assert "\n" not in str(info.value)
+
+
+def test_build_command(tmp_path: Path) -> None:
+    cmd = build_command(tmp_path / "in.x", tmp_path / "log.x", variables={"T": 0.5, "n": 10})
+    assert cmd[1:] == ["-in", str(tmp_path / "in.x"), "-log", str(tmp_path / "log.x"),
+                       "-var", "T", "0.5", "-var", "n", "10"]
+    if shutil.which("mpirun"):
+        many = build_command(tmp_path / "in.x", tmp_path / "log.x", np=10_000)
+        assert many[1:4] == ["-np", "10000", "--oversubscribe"]
+    with pytest.raises(SdpdMeltError):
+        build_command(tmp_path / "in.x", tmp_path / "log.x", variables={"bad name": 1})
+
+
+def test_count_run_steps(tmp_path: Path) -> None:
+    deck = tmp_path / "in.count"
+    deck.write_text(
+        "variable nsteps equal 100\n"
+        "variable nrep index 20\n"
+        "run ${nsteps}  # comment\n"
+        "run $(v_nsteps) &\n  pre no\n"
+    )
+    assert count_run_steps(deck) is None  # $(...) cannot be known
+    deck.write_text("variable nsteps index 100\nvariable m equal 2*v_nsteps\nrun ${nsteps}\nrun ${m} post no\nrun 5\n")
+    assert count_run_steps(deck) == 305
+    assert count_run_steps(deck, {"nsteps": 10}) == 35
+    deck.write_text("run ${unknown}\n")
+    assert count_run_steps(deck) is None
+    deck.write_text("label a\nrun 10\njump SELF a\n")
+    assert count_run_steps(deck) is None
+    assert count_run_steps(TINY) == 50
+
+
+# --------------------------------------------------------------------------- CLI
+
+def test_help_exits_zero(capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["--help"]) == 0
+    assert "run" in capsys.readouterr().out
+    assert cli.main(["run", "--help"]) == 0
+    assert "--np" in capsys.readouterr().out
+    assert cli.main(["info", "--help"]) == 0
+
+
+def test_console_script_help() -> None:
+    script = Path(sys.executable).parent / "sdpdmelt"
+    cmds = [[sys.executable, "-m", "sdpdmelt", "--help"], [sys.executable, "-m", "sdpdmelt", "run", "--help"]]
+    if script.is_file():
+        cmds += [[str(script), "--help"], [str(script), "run", "--help"]]
+    for cmd in cmds:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 0, proc.stderr
+        assert "usage: sdpdmelt" in proc.stdout
+
+
+def test_missing_deck_one_line_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["run", str(tmp_path / "no_such_deck.lmp"), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("sdpdmelt: error: ")
+    assert "no_such_deck.lmp" in err
+
+
+@pytest.mark.parametrize("argv", [[], ["bogus"], ["run"], ["run", "x.lmp", "--np", "two"], ["run", "x", "--np", "0"]])
+def test_bad_arguments_one_line_exit_2(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.err.count("\n") == 1 and captured.err.startswith("sdpdmelt: error: ")
+    assert "Traceback" not in captured.err
+
+
+def test_info(capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["info"]) == 0
+    out = capsys.readouterr().out
+    assert str(repo_root()) in out and "lmp" in out and "plugin" in out
+    if _built():
+        assert "LAMMPS" in out and "build      ok" in out
+
+
+# --------------------------------------------------------------------------- real LAMMPS runs
+
+@needs_lammps
+def test_run_tiny(tmp_path: Path) -> None:
+    result = run(TINY, workdir=tmp_path, log=tmp_path / "tiny.log")
+    assert result.returncode == 0
+    assert result.log_path == tmp_path / "tiny.log" and result.log_path.is_file()
+    assert len(result.thermo) == 1
+    steps = result.thermo[-1]["Step"]
+    assert steps.tolist() == [0, 10, 20, 30, 40, 50]
+    assert result.steps == 50
+    assert result.wall_time > 0
+    assert "Loop time" in result.stdout
+
+
+@needs_lammps
+@needs_mpi
+def test_run_tiny_np2(tmp_path: Path) -> None:
+    result = run(TINY, np=2, workdir=tmp_path, log=tmp_path / "tiny2.log")
+    assert result.thermo[-1]["Step"][-1] == 50
+    assert "on 2 procs" in result.log_path.read_text()
+
+
+@needs_lammps
+def test_run_variables_and_progress(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    deck = tmp_path / "in.vars"
+    deck.write_text(TINY.read_text().replace("run             50", "variable nsteps index 50\nrun ${nsteps}"))
+    result = run(deck, variables={"nsteps": 20}, progress=True)
+    assert result.log_path == tmp_path / "log.vars"
+    assert result.thermo[-1]["Step"].tolist() == [0, 10, 20]
+    assert "20/20" in capsys.readouterr().err  # tqdm bar reached the known total
+
+
+@needs_lammps
+def test_run_error_raises_lammps_error(tmp_path: Path) -> None:
+    deck = tmp_path / "in.broken"
+    deck.write_text("units lj\nthis_is_not_a_command 1 2\n")
+    with pytest.raises(LammpsError) as info:
+        run(deck)
+    err = info.value
+    assert "Unknown command: this_is_not_a_command" in str(err)
+    assert err.errors and err.errors[0].startswith("ERROR: Unknown command")
+    assert err.log_path == tmp_path / "log.broken"
+    assert err.returncode != 0
+
+
+@needs_lammps
+def test_cli_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    log = tmp_path / "cli.log"
+    assert cli.main(["run", str(TINY), "--workdir", str(tmp_path), "--log", str(log), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "50 steps" in out and str(log) in out
+    broken = tmp_path / "broken.lmp"
+    broken.write_text("units lj\nfoo_bar_baz\n")
+    assert cli.main(["run", str(broken), "--no-progress", "-v", "x", "1"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Unknown command: foo_bar_baz" in err
+
+
+@needs_lammps
+def test_run_timeout(tmp_path: Path) -> None:
+    deck = tmp_path / "in.long"
+    deck.write_text(TINY.read_text().replace("run             50", "run 100000000"))
+    with pytest.raises(LammpsError, match="timed out"):
+        run(deck, timeout=1.0)
+
+
+def test_module_missing_deck_no_traceback(tmp_path: Path) -> None:
+    proc = subprocess.run([sys.executable, "-m", "sdpdmelt", "run", str(tmp_path / "nope.lmp")],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert proc.stderr.startswith("sdpdmelt: error: ") and proc.stderr.count("\n") == 1
