@@ -69,7 +69,7 @@ PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
     Pair(lmp), mat(nullptr), mat_set(nullptr), cut(nullptr), cut_set(nullptr),
     kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), nmax(0), numdens(nullptr),
     temp(nullptr), press(nullptr), heat(nullptr), fnc(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
-    state_valid(false), loop_ev(nullptr), loop_noev(nullptr)
+    state_valid(false), state_nlocal(-1), loop_ev(nullptr), loop_noev(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_melt);
   single_enable = 0;
@@ -143,6 +143,12 @@ void PairSDPDMelt::settings(int narg, char **arg)
   const char *style = "pair_style sdpd/melt";
   if (narg < 1)
     error->all(FLERR, "{}: expected a cutoff (distance units, > 0) and optional keywords", style);
+  // a re-issued pair_style starts from the defaults, like a new one
+  kernel = KERNEL_WENDLAND_C2;
+  eos = EOS_SEPARABLE;
+  seed = 0;
+  noise_flag = conduction_flag = bulk_flag = 1;
+  zeta_cap_flag = 0;
   cut_global = utils::numeric(FLERR, arg[0], false, lmp);
   if (cut_global <= 0.0)
     error->all(FLERR, "{}: cutoff = {} is out of range (must be > 0, distance units)", style,
@@ -388,9 +394,13 @@ double PairSDPDMelt::init_one(int i, int j)
       conduction_flag ? harmonic_mean(mat[i].kappa, mat[j].kappa) : 0.0;
 
   if (eos == EOS_TAYLOR && i == j) {
-    // convexity with the lightest particle of this type is checked per atom in the EOS step
-    if (!std::isfinite(mat[i].alpha))
-      error->all(FLERR, "pair sdpd/melt: alpha of type {} is not finite", i);
+    // K T0 / (V0 C) > G^2 with G = -alpha K T0 / C reduces to cv > alpha^2 c^2 T0 (mass-free)
+    const Material &m = mat[i];
+    if (!(m.cv > m.alpha * m.alpha * m.c * m.c * m.T0))
+      error->all(FLERR,
+                 "pair sdpd/melt eos taylor: type {} has alpha = {} (1/temperature), which makes "
+                 "U(S, V) non-convex: |alpha| must be < sqrt(cv / (c^2 T0)) = {}",
+                 i, m.alpha, std::sqrt(m.cv / (m.c * m.c * m.T0)));
   }
   return cut[i][j];
 }
@@ -482,6 +492,7 @@ void PairSDPDMelt::compute(int eflag, int vflag)
   }
   if (vflag_fdotr) virial_fdotr_compute();
   state_valid = true;
+  state_nlocal = atom->nlocal;
 }
 
 void PairSDPDMelt::compute_number_density()
@@ -546,12 +557,16 @@ void PairSDPDMelt::compute_thermo_state()
   const int *const type = atom->type;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
+    if (!mat_set[type[i]]) {    // a type of another sub-style of pair hybrid
+      temp[i] = press[i] = 0.0;
+      continue;
+    }
     const Material &m = mat[type[i]];
     const double mass = particle_mass(i);
     const double V = 1.0 / numdens[i];
     const double V0 = mass / m.rho0, C = mass * m.cv;
     const ThermoState st = eos_state_any(eos, S[i], V, V0, C, m);
-    if (!(st.T > 0.0) || !std::isfinite(st.P))
+    if (!(st.T > 0.0) || !std::isfinite(st.T) || !std::isfinite(st.P))
       error->one(FLERR,
                  "pair sdpd/melt: atom {} has temperature {} and pressure {} (entropy {}, volume {}) "
                  "at step {}: outside the EOS's range",

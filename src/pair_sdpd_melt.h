@@ -10,6 +10,7 @@
 #ifndef LMP_PAIR_SDPD_MELT_H
 #define LMP_PAIR_SDPD_MELT_H
 
+#include "atom.h"
 #include "pair.h"
 #include "sdpd_eos.h"
 #include "sdpd_kernels.h"
@@ -60,7 +61,9 @@ class PairSDPDMelt : public Pair {
   double entropy_for_temperature(int i, double T) const;
   // Entropy of owned atom i after it receives the heat Q at its current volume: U rises by Q.
   double entropy_after_heat(int i, double S, double Q) const;
-  bool has_state() const { return state_valid; }
+  // The per-atom results belong to the current atoms (no atoms added or removed since).
+  bool has_state() const { return state_valid && state_nlocal == atom->nlocal; }
+  bool has_material(int type) const { return mat_set && mat_set[type]; }
   // Put back the heat rate and non-conservative force of owned atom i (exact continuation).
   void restore_kick(int i, double q, const double *g)
   {
@@ -96,6 +99,7 @@ class PairSDPDMelt : public Pair {
   int entropy_index;
   int comm_stage;
   bool state_valid;
+  int state_nlocal;
 
   using PairLoop = void (PairSDPDMelt::*)();
   PairLoop loop_ev, loop_noev;
