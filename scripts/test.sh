@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The test command: build what is not up to date, then run the whole test suite (pytest; the
+# C++ unit tests run inside it).  Extra arguments go to pytest, e.g. -k restart.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+"$SDPD_ROOT/scripts/build.sh"
+cd "$SDPD_ROOT"
+exec "$SDPD_VENV/bin/python" -m pytest -q tests "$@"
