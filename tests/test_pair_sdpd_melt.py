@@ -116,3 +116,19 @@ def test_restart_continues_the_same_run(run_deck: RunDeck) -> None:
         assert np.abs(a[col] - b[col]).max() <= 1e-10 * scale, col
     # the entropy really was carried (it is far from zero after 200 noisy steps)
     assert np.abs(b["c_st[1]"]).max() > 0
+
+
+def test_data_file_keeps_entropy_and_coefficients(run_deck: RunDeck) -> None:
+    first = run_deck("box.lmp", name="d", noise="yes", nsteps=50, write_data=1)
+    data = (first.log_path.parent / "box.data").read_text()
+    assert "sdpd_state" in data and "Pair Coeffs # sdpd/melt" in data
+    run_deck("data_read.lmp", name="d", data="box.data", out="read.dump")
+    a = final_state(first)
+    b = last_frame(first.log_path.parent / "read.dump")
+    # write_data prints %.16g-ish decimal numbers: the entropy comes back to 1e-15 relative
+    scale = np.abs(a["c_st[1]"]).max()
+    assert scale > 0
+    assert np.abs(a["c_st[1]"] - b["c_st[1]"]).max() <= 1e-14 * scale
+    # the pair coefficients came back too: T = T0 exp(S / (m cv)) with T0 = 300 K, cv = 4186
+    expected = 300.0 * np.exp(b["c_st[1]"] / (1e-15 * 4186.0))
+    assert np.abs(b["c_st[2]"] - expected).max() <= 1e-12 * 300.0
