@@ -73,7 +73,9 @@ double ComputeSDPDMeltAtom::value(int field, int i)
 void ComputeSDPDMeltAtom::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
-  if (!pair->has_state())
+  int ok = pair->has_state() ? 1 : 0, all_ok = 0;    // collective: every rank stops or none
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, world);
+  if (!all_ok)
     error->all(FLERR, "compute {}: pair sdpd/melt has no state yet (run 0 first)", style);
   if (atom->nmax > nmax) {
     nmax = atom->nmax;

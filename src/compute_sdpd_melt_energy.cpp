@@ -47,7 +47,9 @@ double ComputeSDPDMeltEnergy::compute_scalar()
 void ComputeSDPDMeltEnergy::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  if (!pair->has_state())
+  int ok = pair->has_state() ? 1 : 0, all_ok = 0;    // collective: every rank stops or none
+  MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, world);
+  if (!all_ok)
     error->all(FLERR, "compute {}: pair sdpd/melt has no state yet (run 0 first)", style);
   const double *const *const v = atom->v;
   const int *const mask = atom->mask;

@@ -21,7 +21,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true), kick_state(nullptr)
+    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true), nmax_kick(0), kick_state(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "fix {} takes no arguments after the style (got {})", style, narg - 3);
@@ -29,7 +29,6 @@ FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = 1;
   restart_peratom = 1;
   grow_arrays(atom->nmax);
-  for (int i = 0; i < atom->nmax; i++) kick_state[i][0] = -1.0;
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
 }
@@ -116,7 +115,7 @@ void FixSDPDMeltNVE::kick(double booking)
 void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
 {
   if (!pair->has_state())
-    error->all(FLERR, "fix {}: pair sdpd/melt has not computed a state yet", style);
+    error->one(FLERR, "fix {}: pair sdpd/melt has not computed a state yet", style);
   kick(fresh_compute ? 1.0 / 8.0 : 3.0 / 8.0);
   fresh_compute = false;
   double *const *const x = atom->x;
@@ -147,17 +146,20 @@ void FixSDPDMeltNVE::setup(int /*vflag*/)
 /* ----------------------------------------------------------------------
    Velocity Verlet with velocity-dependent forces: the forces of step n were computed with the
    half-kicked velocities, so a set-up compute with the full-step velocities (a new run, or a
-   run from a restart file) would change the trajectory.  The forces, heat rates and the x, v
-   they belong to are kept per atom; when x and v are still the same at set-up, they are used.
+   run from a restart file) would change the trajectory.  The non-conservative forces, heat
+   rates and the x, v, S they belong to are kept per atom; when x, v and S are unchanged at
+   set-up, the set-up's non-conservative force is swapped for the kept one (f += G_kept - G_new,
+   which leaves the forces other fixes add in their set-up alone) and the kept heat rate is
+   used.  The conservative force depends on positions only (and on S for eos taylor).
 ------------------------------------------------------------------------- */
 
 void FixSDPDMeltNVE::save_kick_state()
 {
-  const double *const *const f = atom->f;
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
   const double *const *const g = pair->nonconservative_force();
   const double *const q = pair->heat_rate();
+  const double *const S = pair->entropy();
   const int *const mask = atom->mask;
   const double step = (double) update->ntimestep;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -167,8 +169,9 @@ void FixSDPDMeltNVE::save_kick_state()
       continue;
     }
     k[0] = step;
+    k[1] = S[i];
+    k[2] = k[3] = 0.0;
     for (int d = 0; d < 3; d++) {
-      k[1 + d] = f[i][d];
       k[4 + d] = g[i][d];
       k[8 + d] = x[i][d];
       k[11 + d] = v[i][d];
@@ -181,6 +184,7 @@ bool FixSDPDMeltNVE::restore_kick_state()
 {
   const double *const *const x = atom->x;
   const double *const *const v = atom->v;
+  const double *const S = pair->entropy();
   const int *const mask = atom->mask;
   const double step = (double) update->ntimestep;
   // positions may have been wrapped into the periodic box since they were saved
@@ -192,7 +196,8 @@ bool FixSDPDMeltNVE::restore_kick_state()
     double dx[3] = {x[i][0] - k[8], x[i][1] - k[9], x[i][2] - k[10]};
     domain->minimum_image(dx);
     ok = k[0] == step && std::fabs(dx[0]) <= tol && std::fabs(dx[1]) <= tol &&
-        std::fabs(dx[2]) <= tol && v[i][0] == k[11] && v[i][1] == k[12] && v[i][2] == k[13];
+        std::fabs(dx[2]) <= tol && v[i][0] == k[11] && v[i][1] == k[12] && v[i][2] == k[13] &&
+        S[i] == k[1];
     count++;
   }
   int all_ok = 0, all_count = 0;
@@ -201,10 +206,11 @@ bool FixSDPDMeltNVE::restore_kick_state()
   if (!all_ok || all_count == 0) return false;
 
   double *const *const f = atom->f;
+  const double *const *const g = pair->nonconservative_force();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double *k = kick_state[i];
-    for (int d = 0; d < 3; d++) f[i][d] = k[1 + d];
+    for (int d = 0; d < 3; d++) f[i][d] += k[4 + d] - g[i][d];
     pair->restore_kick(i, k[7], k + 4);
   }
   if (comm->me == 0)
@@ -216,6 +222,8 @@ bool FixSDPDMeltNVE::restore_kick_state()
 void FixSDPDMeltNVE::grow_arrays(int nmax)
 {
   memory->grow(kick_state, nmax, NKICK, "sdpd/melt/nve:kick_state");
+  for (int i = nmax_kick; i < nmax; i++) kick_state[i][0] = -1.0;    // no saved step
+  nmax_kick = nmax;
 }
 
 void FixSDPDMeltNVE::copy_arrays(int i, int j, int /*delflag*/)

@@ -44,8 +44,10 @@ class FixSDPDMeltNVE : public Fix {
   class PairSDPDMelt *pair;
   double dtv, dtf, dth;
   bool fresh_compute;
-  // [0] timestep, [1-3] force, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v
+  // [0] timestep, [1] entropy, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v
+  // ([2-3] unused)
   static constexpr int NKICK = 14;
+  int nmax_kick;
   double **kick_state;
   void kick(double booking);
   void save_kick_state();
