@@ -299,7 +299,7 @@ void PairSDPDMelt::coeff(int narg, char **arg)
           error->all(FLERR, "{}: T0 = {} is out of range (must be > 0, temperature)", style, m.T0);
         if (m.gamma <= 1.0)
           error->all(FLERR, "{}: gamma = {} is out of range (must be > 1)", style, m.gamma);
-        const double zmax = (dim + 2.0) / dim * m.eta;
+        const double zmax = dim == 3 ? zeta_limit<3>(m.eta) : zeta_limit<2>(m.eta);
         if (m.zeta > zmax) {
           if (!zeta_cap_flag)
             error->all(FLERR,
