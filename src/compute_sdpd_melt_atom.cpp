@@ -16,9 +16,11 @@
 using namespace LAMMPS_NS;
 
 namespace {
-enum { ENTROPY, TEMPERATURE, PRESSURE, NUMBER_DENSITY, DENSITY, ENERGY, NFIELDS };
+enum { ENTROPY, TEMPERATURE, PRESSURE, NUMBER_DENSITY, DENSITY, ENERGY, PHASE, MELT_FRACTION,
+       NFIELDS };
 const char *const field_names[NFIELDS] = {"entropy", "temperature", "pressure",
-                                          "number_density", "density", "energy"};
+                                          "number_density", "density", "energy",
+                                          "phase", "melt_fraction"};
 }    // namespace
 
 ComputeSDPDMeltAtom::ComputeSDPDMeltAtom(LAMMPS *lmp, int narg, char **arg) :
@@ -30,7 +32,7 @@ ComputeSDPDMeltAtom::ComputeSDPDMeltAtom(LAMMPS *lmp, int narg, char **arg) :
     if (k == NFIELDS)
       error->all(FLERR,
                  "compute {}: unknown value '{}' (accepted: entropy, temperature, pressure, "
-                 "number_density, density, energy)",
+                 "number_density, density, energy, phase, melt_fraction)",
                  style, arg[iarg]);
     fields.push_back(k);
   }
@@ -65,6 +67,10 @@ double ComputeSDPDMeltAtom::value(int field, int i)
       return pair->number_density()[i];
     case DENSITY:
       return pair->particle_mass(i) * pair->number_density()[i];
+    case PHASE:    // 0: a solid type (it has a melting plateau), 1: any other
+      return pair->is_solid_type(atom->type[i]) ? 0.0 : 1.0;
+    case MELT_FRACTION:
+      return pair->melt_fraction(i);
     default:
       return pair->internal_energy(i);
   }

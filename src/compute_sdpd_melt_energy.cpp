@@ -66,7 +66,7 @@ void ComputeSDPDMeltEnergy::compute_vector()
   double total[3];
   MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
   const double kinetic = total[0] * force->mvv2e;
-  const double fixes = modify->energy_global();
+  const double fixes = modify->energy_global() + modify->energy_couple();
   vector[0] = kinetic + total[1] + fixes;
   vector[1] = kinetic;
   vector[2] = total[1];

@@ -8,9 +8,11 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_sdpd_melt_phase.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
@@ -43,7 +45,7 @@ FixSDPDMeltNVE::~FixSDPDMeltNVE()
 
 int FixSDPDMeltNVE::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 void FixSDPDMeltNVE::init()
@@ -61,7 +63,17 @@ void FixSDPDMeltNVE::init()
                "fix {}: group {} has atoms of type {}, which has no pair sdpd/melt material "
                "(integrate those with another fix)",
                style, group->names[igroup], bad_any);
+  bodies.clear();
+  for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase"))
+    bodies.push_back(dynamic_cast<FixSDPDMeltPhase *>(fix));
   reset_dt();
+}
+
+bool FixSDPDMeltNVE::held(int i) const
+{
+  for (const auto *b : bodies)
+    if (b->holds(i)) return true;
+  return false;
 }
 
 void FixSDPDMeltNVE::reset_dt()
@@ -82,6 +94,7 @@ void FixSDPDMeltNVE::reset_dt()
    -dt^2/(8m) G.F and -3 dt^2/(8m) G.F.  Its mean over the noise is the Ito drift
    -1/4 sum_j (1/m_i + 1/m_j) Tr_ij dt of Espanol & Revenga.  The entropy then follows from
    U(S + dS) - U(S) = dQ exactly (PairSDPDMelt::entropy_after_heat).
+   Atoms held by a body of fix sdpd/melt/phase get only the heat: the body moves them.
 ------------------------------------------------------------------------- */
 
 void FixSDPDMeltNVE::kick(double booking)
@@ -93,15 +106,19 @@ void FixSDPDMeltNVE::kick(double booking)
   double *const S = pair->entropy();
   const double *const q = pair->heat_rate();
   const double *const *const g = pair->nonconservative_force();
+  const bool any_body = !bodies.empty();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = pair->particle_mass(i);
-    const double dtfm = dtf / m;
-    const double gf = g[i][0] * f[i][0] + g[i][1] * f[i][1] + g[i][2] * f[i][2];
-    const double Q = dth * q[i] - booking * dtv * dtv / m * gf;
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    v[i][2] += dtfm * f[i][2];
+    double Q = dth * q[i];
+    if (!(any_body && held(i))) {
+      const double m = pair->particle_mass(i);
+      const double dtfm = dtf / m;
+      const double gf = g[i][0] * f[i][0] + g[i][1] * f[i][1] + g[i][2] * f[i][2];
+      Q -= booking * dtv * dtv / m * gf;
+      v[i][0] += dtfm * f[i][0];
+      v[i][1] += dtfm * f[i][1];
+      v[i][2] += dtfm * f[i][2];
+    }
     const double Snew = pair->entropy_after_heat(i, S[i], Q);
     if (!std::isfinite(Snew))
       error->one(FLERR,
@@ -122,8 +139,9 @@ void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
   const double *const *const v = atom->v;
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const bool any_body = !bodies.empty();
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit) || (any_body && held(i))) continue;
     x[i][0] += dtv * v[i][0];
     x[i][1] += dtv * v[i][1];
     x[i][2] += dtv * v[i][2];
@@ -133,6 +151,12 @@ void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
 void FixSDPDMeltNVE::final_integrate()
 {
   kick(1.0 / 8.0);
+}
+
+// Saved after every fix's final_integrate, so that the velocities other fixes set (a rigid body)
+// are the ones kept.
+void FixSDPDMeltNVE::end_of_step()
+{
   save_kick_state();
 }
 

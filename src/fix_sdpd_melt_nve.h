@@ -16,6 +16,8 @@ FixStyle(sdpd/melt/nve,FixSDPDMeltNVE);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixSDPDMeltNVE : public Fix {
@@ -27,6 +29,7 @@ class FixSDPDMeltNVE : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
+  void end_of_step() override;
   void reset_dt() override;
 
   // per-atom kick state of the last step, carried by exchanges and restart files
@@ -42,6 +45,9 @@ class FixSDPDMeltNVE : public Fix {
 
  protected:
   class PairSDPDMelt *pair;
+  // fixes sdpd/melt/phase whose solid atoms move with a body: only their entropy is ours
+  std::vector<class FixSDPDMeltPhase *> bodies;
+  bool held(int i) const;
   double dtv, dtf, dth;
   bool fresh_compute;
   // [0] timestep, [1] entropy, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v

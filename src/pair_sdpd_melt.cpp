@@ -85,6 +85,7 @@ PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
   conduction_flag = 1;
   bulk_flag = 1;
   zeta_cap_flag = 0;
+  tension_flag = 1;
 }
 
 PairSDPDMelt::~PairSDPDMelt()
@@ -147,7 +148,7 @@ void PairSDPDMelt::settings(int narg, char **arg)
   kernel = KERNEL_WENDLAND_C2;
   eos = EOS_SEPARABLE;
   seed = 0;
-  noise_flag = conduction_flag = bulk_flag = 1;
+  noise_flag = conduction_flag = bulk_flag = tension_flag = 1;
   zeta_cap_flag = 0;
   cut_global = utils::numeric(FLERR, arg[0], false, lmp);
   if (cut_global <= 0.0)
@@ -182,6 +183,8 @@ void PairSDPDMelt::settings(int narg, char **arg)
       conduction_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "bulk") == 0) {
       bulk_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "tension") == 0) {
+      tension_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "zeta/cap") == 0) {
       zeta_cap_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "seed") == 0) {
@@ -191,7 +194,7 @@ void PairSDPDMelt::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "{}: unknown keyword '{}' (accepted: kernel, eos, noise, seed, conduction, "
-                 "bulk, zeta/cap)",
+                 "bulk, zeta/cap, tension)",
                  style, key);
     }
   }
@@ -327,6 +330,7 @@ void PairSDPDMelt::coeff(int narg, char **arg)
       count++;
     }
   }
+  apply_fusion();
   if (mask && diag == 0)
     error->all(FLERR, "{}: material keywords (rho0, c, cv, ...) need I = J (a type's own material)",
                style);
@@ -351,6 +355,7 @@ void PairSDPDMelt::init_style()
                "{} needs fix sdpd/melt/nve: without it the entropy would never be advanced", style);
   if (noise_flag && update->dt <= 0.0) error->all(FLERR, "{}: noise needs a timestep > 0", style);
 
+  apply_fusion();
   find_entropy();
   neighbor->add_request(this);
   // The default skin of units si/cgs (1 mm / 0.1 cm) dwarfs micrometre-scale cutoffs and makes
@@ -393,6 +398,7 @@ double PairSDPDMelt::init_one(int i, int j)
   kappa_ij[i][j] = kappa_ij[j][i] =
       conduction_flag ? harmonic_mean(mat[i].kappa, mat[j].kappa) : 0.0;
 
+  mat[i].tension = mat[j].tension = tension_flag;
   if (eos == EOS_TAYLOR && i == j) {
     // K T0 / (V0 C) > G^2 with G = -alpha K T0 / C reduces to cv > alpha^2 c^2 T0 (mass-free)
     const Material &m = mat[i];
@@ -453,6 +459,48 @@ double PairSDPDMelt::entropy_for_temperature(int i, double T) const
 {
   const Material &m = mat[atom->type[i]];
   return eos_entropy_for_temperature_any(eos, T, particle_mass(i) * m.cv, m);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDMelt::set_fusion(int solid, int liquid, double T_m, double s_fusion)
+{
+  clear_fusion(solid);
+  fusion.push_back({solid, liquid, T_m, s_fusion});
+  apply_fusion();
+}
+
+void PairSDPDMelt::clear_fusion(int solid)
+{
+  for (auto it = fusion.begin(); it != fusion.end();)
+    it = it->solid == solid ? fusion.erase(it) : it + 1;
+  apply_fusion();
+}
+
+void PairSDPDMelt::apply_fusion()
+{
+  if (!allocated) return;
+  for (int t = 1; t <= atom->ntypes; t++) SDPDMelt::clear_fusion(mat[t]);
+  for (const auto &req : fusion)
+    if (req.solid <= atom->ntypes && req.liquid <= atom->ntypes && mat_set[req.solid] &&
+        mat_set[req.liquid])
+      SDPDMelt::set_fusion(mat[req.solid], mat[req.liquid], req.T_m, req.s_fusion);
+}
+
+double PairSDPDMelt::thermal_x(int i)
+{
+  const Material &m = mat[atom->type[i]];
+  return entropy()[i] / (particle_mass(i) * m.cv) - m.x_ref;
+}
+
+double PairSDPDMelt::melt_fraction(int i)
+{
+  const int t = atom->type[i];
+  if (!has_material(t)) return 0.0;
+  if (has_plateau(mat[t])) return SDPDMelt::melt_fraction(thermal_x(i), mat[t]);
+  for (const auto &req : fusion)
+    if (req.liquid == t) return 1.0;
+  return 0.0;
 }
 
 void PairSDPDMelt::grow_peratom()
@@ -594,8 +642,6 @@ void PairSDPDMelt::pair_loop()
   double *const *const f = atom->f;
   const int *const type = atom->type;
   const tagint *const tag = atom->tag;
-  const double *const rmass = atom->rmass;
-  const double *const mass = atom->mass;
   const int nlocal = atom->nlocal;
   const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
   for (int i = 0; i < nclear; i++) heat[i] = fnc[i][0] = fnc[i][1] = fnc[i][2] = 0.0;
@@ -635,6 +681,7 @@ void PairSDPDMelt::pair_loop()
       const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsqi[jtype]) continue;
+      if (rsq == 0.0) coincident(i, j);
 
       const double r = std::sqrt(rsq);
       const double inv_r = 1.0 / r;
@@ -713,6 +760,15 @@ void PairSDPDMelt::pair_loop()
     fnc[i][1] += gyi;
     if (DIM == 3) fnc[i][2] += gzi;
   }
+}
+
+void PairSDPDMelt::coincident(int i, int j)
+{
+  error->one(FLERR,
+             "pair sdpd/melt: atoms {} and {} are at the same position ({}, {}, {}) at step {}: "
+             "the pair direction is undefined (particles clumped: see pair_style keyword tension)",
+             atom->tag[i], atom->tag[j], atom->x[i][0], atom->x[i][1], atom->x[i][2],
+             update->ntimestep);
 }
 
 // Choose the pair-loop instantiation for the current switches.
@@ -838,19 +894,20 @@ void PairSDPDMelt::read_restart(FILE *fp)
 void PairSDPDMelt::write_restart_settings(FILE *fp)
 {
   fwrite(&cut_global, sizeof(double), 1, fp);
-  const int flags[7] = {kernel, eos, seed, noise_flag, conduction_flag, bulk_flag, zeta_cap_flag};
-  fwrite(flags, sizeof(int), 7, fp);
+  const int flags[8] = {kernel, eos, seed, noise_flag, conduction_flag, bulk_flag, zeta_cap_flag,
+                        tension_flag};
+  fwrite(flags, sizeof(int), 8, fp);
 }
 
 void PairSDPDMelt::read_restart_settings(FILE *fp)
 {
-  int flags[7];
+  int flags[8];
   if (comm->me == 0) {
     utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, flags, sizeof(int), 7, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), 8, fp, nullptr, error);
   }
   MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(flags, 7, MPI_INT, 0, world);
+  MPI_Bcast(flags, 8, MPI_INT, 0, world);
   kernel = flags[0];
   eos = flags[1];
   seed = flags[2];
@@ -858,6 +915,7 @@ void PairSDPDMelt::read_restart_settings(FILE *fp)
   conduction_flag = flags[4];
   bulk_flag = flags[5];
   zeta_cap_flag = flags[6];
+  tension_flag = flags[7];
 }
 
 void PairSDPDMelt::write_data(FILE *fp)

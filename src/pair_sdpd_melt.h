@@ -15,6 +15,8 @@
 #include "sdpd_eos.h"
 #include "sdpd_kernels.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairSDPDMelt : public Pair {
@@ -73,6 +75,18 @@ class PairSDPDMelt : public Pair {
     fnc[i][2] = g[2];
   }
 
+  // ---- fusion (fix sdpd/melt/phase) ----------------------------------------------------------
+  // A solid type melts into a liquid type at T_m with the specific entropy of fusion s_fusion.
+  // The request is kept here so that materials set or reset later (pair_coeff, restart) get it.
+  void set_fusion(int solid, int liquid, double T_m, double s_fusion);
+  void clear_fusion(int solid);
+  // x = S/C - x_ref of owned atom i (its position on the thermal scale of its material)
+  double thermal_x(int i);
+  // 0 below the melting plateau ... 1 at its end (solid types), 1 for a liquid type of a fusion
+  // request, 0 for every other type.
+  double melt_fraction(int i);
+  bool is_solid_type(int type) const { return has_material(type) && SDPDMelt::has_plateau(mat[type]); }
+
   // ID and per-atom name of the fix property/atom that holds the entropy.
   static constexpr const char *STATE_FIX_ID = "sdpd_state";
   static constexpr const char *ENTROPY_NAME = "sdpd_entropy";
@@ -81,7 +95,7 @@ class PairSDPDMelt : public Pair {
   // settings
   double cut_global;
   int kernel, eos, seed;
-  int noise_flag, conduction_flag, bulk_flag, zeta_cap_flag;
+  int noise_flag, conduction_flag, bulk_flag, zeta_cap_flag, tension_flag;
 
   // per type and per type pair
   SDPDMelt::Material *mat;    // [ntypes+1]
@@ -109,10 +123,18 @@ class PairSDPDMelt : public Pair {
   void compute_number_density();
   void compute_thermo_state();
   void find_entropy();
+  [[noreturn]] void coincident(int i, int j);
 
   template <int KERNEL, int DIM, int NEWTON> void density_loop();
   template <int KERNEL, int DIM, int NEWTON, int EVFLAG, int NOISE, int COND> void pair_loop();
   template <int KERNEL, int DIM> void select_loops();
+
+  struct FusionRequest {
+    int solid, liquid;
+    double T_m, s_fusion;
+  };
+  std::vector<FusionRequest> fusion;
+  void apply_fusion();
 
   void parse_coeff_keywords(int, char **, SDPDMelt::Material &, int &, double &, int &);
 };

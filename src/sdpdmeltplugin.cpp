@@ -9,6 +9,8 @@
 #include "compute_sdpd_melt_atom.h"
 #include "compute_sdpd_melt_energy.h"
 #include "fix_sdpd_melt_nve.h"
+#include "fix_sdpd_melt_phase.h"
+#include "fix_sdpd_melt_wall.h"
 #include "pair_sdpd_melt.h"
 #include "sdpd_melt_temperature.h"
 
@@ -17,6 +19,11 @@ using namespace LAMMPS_NS;
 namespace {
 Pair *pair_creator(LAMMPS *lmp) { return new PairSDPDMelt(lmp); }
 Fix *fix_nve_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltNVE(lmp, narg, arg); }
+Fix *fix_phase_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixSDPDMeltPhase(lmp, narg, arg);
+}
+Fix *fix_wall_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltWall(lmp, narg, arg); }
 Compute *compute_atom_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeSDPDMeltAtom(lmp, narg, arg);
@@ -52,6 +59,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &pair_creator, false);
   add(reg, lmp, handle, "fix", "sdpd/melt/nve", "velocity-Verlet for x, v and entropy (sdpd-melt)",
       (void *) &fix_nve_creator, true);
+  add(reg, lmp, handle, "fix", "sdpd/melt/phase", "ice that melts: phase change, rigid ice (sdpd-melt)",
+      (void *) &fix_phase_creator, true);
+  add(reg, lmp, handle, "fix", "sdpd/melt/wall", "wall particles at a fixed temperature (sdpd-melt)",
+      (void *) &fix_wall_creator, true);
   add(reg, lmp, handle, "compute", "sdpd/melt/atom", "per-atom SDPD state (sdpd-melt)",
       (void *) &compute_atom_creator, true);
   add(reg, lmp, handle, "compute", "sdpd/melt/energy", "SDPD total energy and entropy (sdpd-melt)",

@@ -97,6 +97,26 @@ def _cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- plot
+
+def _add_plot(p: argparse.ArgumentParser) -> None:
+    p.add_argument("dir", type=Path, metavar="DIR",
+                   help="ice-block run folder (scene.json, LAMMPS log, dump)")
+    p.add_argument("--out", type=Path, default=None, metavar="OUTDIR",
+                   help="where to write the figures and summary (default: DIR)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _cmd_plot(args: argparse.Namespace) -> int:
+    from .iceblock import format_summary, plot_run
+
+    info, paths = plot_run(args.dir, args.out, progress=False if args.no_progress else None)
+    print(format_summary(info))
+    for path in paths:
+        print(f"wrote {path}")
+    return 0
+
+
 # --------------------------------------------------------------------------- dispatch
 
 #: subcommand -> (help, add-arguments function, handler)
@@ -104,6 +124,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None],
                           Callable[[argparse.Namespace], int]]] = {
     "run": ("run a LAMMPS deck with the plugin", _add_run, _cmd_run),
     "info": ("show paths, LAMMPS version and build status", _add_info, _cmd_info),
+    "plot": ("figures and summary of an ice-block run folder", _add_plot, _cmd_plot),
 }
 
 

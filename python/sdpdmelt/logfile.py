@@ -9,7 +9,7 @@ from typing import IO
 
 import numpy as np
 
-__all__ = ["ThermoParser", "parse_thermo", "read_thermo", "find_errors", "read_dump"]
+__all__ = ["ThermoParser", "parse_thermo", "read_thermo", "find_errors", "read_dump", "iter_dump"]
 
 #: Thermo keywords stored as integers.
 INT_KEYWORDS = frozenset({"step", "elapsed", "elaplong", "atoms", "nbuild", "ndanger"})
@@ -229,3 +229,12 @@ def read_dump(path: str | Path) -> list[tuple[int, dict[str, np.ndarray]]]:
     """
     with _open_text(Path(path)) as fh:
         return list(_dump_frames(fh))
+
+
+def iter_dump(path: str | Path) -> Iterator[tuple[int, dict[str, np.ndarray]]]:
+    """Frames of a text dump one at a time, as in ``read_dump``, without holding them all in memory.
+
+    The file stays open until the iterator is exhausted or closed.
+    """
+    with _open_text(Path(path)) as fh:
+        yield from _dump_frames(fh)

@@ -1,0 +1,469 @@
+/* ----------------------------------------------------------------------
+   sdpd-melt: fix sdpd/melt/phase (see fix_sdpd_melt_phase.h and doc/fix_sdpd_melt_phase.rst)
+------------------------------------------------------------------------- */
+
+#include "fix_sdpd_melt_phase.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "modify.h"
+#include "pair_sdpd_melt.h"
+#include "update.h"
+
+#include "sdpd_eos.h"
+#include "sdpd_rigid.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace SDPDMelt;
+
+namespace {
+// body_moments() layout: BODY_MOMENTS moments, force, torque about x_ref, momentum, angular
+// momentum about x_ref
+constexpr int SUM_F = BODY_MOMENTS, SUM_T = SUM_F + 3, SUM_P = SUM_T + 3, SUM_L = SUM_P + 3;
+constexpr int NSUMS = SUM_L + 3;
+// what the fix writes to restart files
+constexpr int NRESTART = 13;
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group sdpd/melt/phase solid-type liquid-type T_m L [threshold exact|seed]
+                                [body rigid|pinned|free]
+------------------------------------------------------------------------- */
+
+FixSDPDMeltPhase::FixSDPDMeltPhase(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), solid_type(0), liquid_type(0), body(BODY_RIGID),
+    threshold(THRESHOLD_EXACT), T_melt(0.0), latent_heat(0.0), s_fusion(0.0), dtv(0.0), dth(0.0),
+    booked(0.0), melted_total(0), body_step(-1), body_valid(false)
+{
+  if (narg < 7)
+    error->all(FLERR,
+               "fix {}: expected solid-type liquid-type T_m L [threshold exact|seed] "
+               "[body rigid|pinned|free] (got {} arguments after the style)",
+               style, narg - 3);
+  const int ntypes = atom->ntypes;
+  solid_type = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (solid_type < 1 || solid_type > ntypes)
+    error->all(FLERR, "fix {}: solid-type = {} is out of range (must be 1-{})", style, arg[3],
+               ntypes);
+  liquid_type = utils::inumeric(FLERR, arg[4], false, lmp);
+  if (liquid_type < 1 || liquid_type > ntypes)
+    error->all(FLERR, "fix {}: liquid-type = {} is out of range (must be 1-{})", style, arg[4],
+               ntypes);
+  if (liquid_type == solid_type)
+    error->all(FLERR, "fix {}: liquid-type = {} must differ from solid-type", style, arg[4]);
+  T_melt = utils::numeric(FLERR, arg[5], false, lmp);
+  if (!(T_melt > 0.0))
+    error->all(FLERR, "fix {}: T_m = {} is out of range (must be > 0, temperature)", style,
+               arg[5]);
+  latent_heat = utils::numeric(FLERR, arg[6], false, lmp);
+  if (!(latent_heat > 0.0))
+    error->all(FLERR, "fix {}: L = {} is out of range (must be > 0, energy/mass)", style, arg[6]);
+
+  for (int iarg = 7; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword '{}' needs a value", style, key);
+    const char *val = arg[iarg + 1];
+    if (strcmp(key, "threshold") == 0) {
+      if (strcmp(val, "exact") == 0)
+        threshold = THRESHOLD_EXACT;
+      else if (strcmp(val, "seed") == 0)
+        threshold = THRESHOLD_SEED;
+      else
+        error->all(FLERR, "fix {} threshold: '{}' is not accepted (use exact or seed)", style, val);
+    } else if (strcmp(key, "body") == 0) {
+      if (strcmp(val, "rigid") == 0)
+        body = BODY_RIGID;
+      else if (strcmp(val, "pinned") == 0)
+        body = BODY_PINNED;
+      else if (strcmp(val, "free") == 0)
+        body = BODY_FREE;
+      else
+        error->all(FLERR, "fix {} body: '{}' is not accepted (use rigid, pinned or free)", style,
+                   val);
+    } else {
+      error->all(FLERR, "fix {}: unknown keyword '{}' (accepted: threshold, body)", style, key);
+    }
+  }
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[size_vector]{0, 1, 1, 1};
+  energy_global_flag = 1;
+  thermo_energy = 1;    // the booked energy is part of the total (fix_modify energy no: not)
+  restart_global = 1;
+  comm_forward = 2;
+  nevery = 1;
+  P[0] = P[1] = P[2] = L[0] = L[1] = L[2] = x_ref[0] = x_ref[1] = x_ref[2] = 0.0;
+
+  // register now, so that sdpd/melt/temperature before the first run sees the fusion scale
+  if (force->pair_match("^sdpd/melt", 0)) register_fusion();
+}
+
+FixSDPDMeltPhase::~FixSDPDMeltPhase()
+{
+  delete[] extlist;
+  if (copymode || !force) return;
+  auto p = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
+  if (p) p->clear_fusion(solid_type);
+}
+
+int FixSDPDMeltPhase::setmask()
+{
+  int mask = END_OF_STEP;
+  if (body == BODY_RIGID) mask |= INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return mask;
+}
+
+void FixSDPDMeltPhase::register_fusion()
+{
+  pair = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
+  if (!pair) error->all(FLERR, "fix {} needs pair_style sdpd/melt", style);
+  if (threshold == THRESHOLD_EXACT) {
+    s_fusion = entropy_of_fusion_exact(latent_heat, T_melt);
+  } else {
+    if (!pair->has_material(solid_type))
+      error->all(FLERR, "fix {} threshold seed: solid type {} needs its pair_coeff first (the "
+                 "threshold uses its cv)", style, solid_type);
+    s_fusion = entropy_of_fusion_seed(pair->material(solid_type).cv, latent_heat, T_melt);
+  }
+  pair->set_fusion(solid_type, liquid_type, T_melt, s_fusion);
+}
+
+void FixSDPDMeltPhase::init()
+{
+  register_fusion();
+  if (pair->eos_kind() == EOS_TAYLOR)
+    error->all(FLERR, "fix {} needs pair_style sdpd/melt eos separable or tait (the melting "
+               "plateau is not defined for eos taylor)", style);
+  for (int t : {solid_type, liquid_type})
+    if (!pair->has_material(t))
+      error->all(FLERR, "fix {}: type {} has no pair sdpd/melt material (pair_coeff {} {} rho0 ...)",
+                 style, t, t, t);
+  // a particle changes type in place: the neighbour lists must hold the same pairs for both
+  int dim = 0;
+  auto cut = (double **) pair->extract("cut", dim);
+  for (int k = 1; k <= atom->ntypes; k++)
+    if (pair->has_material(k) && cut[solid_type][k] != cut[liquid_type][k])
+      error->all(FLERR, "fix {}: the cutoffs of types {} and {} with type {} differ ({} and {}); "
+                 "a melting particle keeps its neighbour list, so they must be equal",
+                 style, solid_type, liquid_type, k, cut[solid_type][k], cut[liquid_type][k]);
+  for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase"))
+    if (fix != this && dynamic_cast<FixSDPDMeltPhase *>(fix)->solid_type == solid_type)
+      error->all(FLERR, "fix {}: fixes {} and {} both melt type {}", style, id, fix->id,
+                 solid_type);
+  reset_dt();
+}
+
+void FixSDPDMeltPhase::reset_dt()
+{
+  dtv = update->dt;
+  dth = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDMeltPhase::setup(int /*vflag*/)
+{
+  if (body == BODY_PINNED) {
+    double **v = atom->v;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (holds(i)) v[i][0] = v[i][1] = v[i][2] = 0.0;
+  } else if (body == BODY_RIGID && !(body_valid && body_step == update->ntimestep)) {
+    // a new body from the particles: their velocities become its rigid motion
+    body_from_particles();
+  }
+}
+
+// Sums over the owned solid atoms of the group (see the layout at the top), summed over ranks.
+void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
+{
+  double local[NSUMS];
+  for (int k = 0; k < NSUMS; k++) local[k] = 0.0;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const double *const *const f = atom->f;
+  const imageint *const image = atom->image;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!holds(i)) continue;
+    const double m = pair->particle_mass(i);
+    double xu[3], r[3], c[3];
+    domain->unmap(x[i], image[i], xu);
+    for (int d = 0; d < 3; d++) r[d] = xu[d] - x_ref[d];
+    add_point_mass(m, r, local);
+    if (with_forces) {
+      for (int d = 0; d < 3; d++) local[SUM_F + d] += f[i][d];
+      cross(r, f[i], c);
+      for (int d = 0; d < 3; d++) local[SUM_T + d] += c[d];
+    }
+    const double mv[3] = {m * v[i][0], m * v[i][1], m * v[i][2]};
+    cross(r, mv, c);
+    for (int d = 0; d < 3; d++) {
+      local[SUM_P + d] += mv[d];
+      local[SUM_L + d] += c[d];
+    }
+  }
+  MPI_Allreduce(local, sums, NSUMS, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// Momentum and angular momentum of the body from its particles; the particles then move with
+// the body.  Used at set-up and when particles have left the body by melting.
+void FixSDPDMeltPhase::body_from_particles()
+{
+  double sums[NSUMS], d[3], I[3][3];
+  body_moments(sums, false);
+  const double M = sums[0];
+  body_valid = true;
+  body_step = update->ntimestep;
+  if (!(M > 0.0)) {
+    P[0] = P[1] = P[2] = L[0] = L[1] = L[2] = 0.0;
+    return;
+  }
+  body_inertia(sums, d, I);
+  double Pd[3], cdP[3];
+  for (int k = 0; k < 3; k++) P[k] = Pd[k] = sums[SUM_P + k];
+  cross(d, Pd, cdP);
+  for (int k = 0; k < 3; k++) L[k] = sums[SUM_L + k] - cdP[k];    // about the centre of mass
+  double xcm[3];
+  for (int k = 0; k < 3; k++) xcm[k] = x_ref[k] + d[k];
+  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
+  angular_velocity(I, L, omega);
+  if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
+  set_body_velocities(V, omega, xcm);
+  for (int k = 0; k < 3; k++) x_ref[k] = xcm[k];
+}
+
+void FixSDPDMeltPhase::set_body_velocities(const double *V, const double *omega, const double *xcm)
+{
+  double *const *const v = atom->v;
+  const double *const *const x = atom->x;
+  const imageint *const image = atom->image;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!holds(i)) continue;
+    double xu[3], r[3], w[3];
+    domain->unmap(x[i], image[i], xu);
+    for (int d = 0; d < 3; d++) r[d] = xu[d] - xcm[d];
+    cross(omega, r, w);
+    for (int d = 0; d < 3; d++) v[i][d] = V[d] + w[d];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Velocity Verlet of the rigid body: half kick of P and L with the force and torque on its
+   particles, drift of the centre of mass and rotation by omega dt about it, then the second
+   half kick after the new forces.  omega = I^-1 L with I of the current orientation.
+------------------------------------------------------------------------- */
+
+void FixSDPDMeltPhase::initial_integrate(int /*vflag*/)
+{
+  double sums[NSUMS], d[3], I[3][3];
+  body_moments(sums, true);
+  const double M = sums[0];
+  if (!(M > 0.0)) return;
+  body_inertia(sums, d, I);
+  double xcm[3], F[3], T[3], dF[3];
+  for (int k = 0; k < 3; k++) {
+    xcm[k] = x_ref[k] + d[k];
+    F[k] = sums[SUM_F + k];
+  }
+  cross(d, F, dF);
+  for (int k = 0; k < 3; k++) {
+    T[k] = sums[SUM_T + k] - dF[k];    // torque about the centre of mass
+    P[k] += dth * F[k];
+    L[k] += dth * T[k];
+  }
+  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
+  angular_velocity(I, L, omega);
+  if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
+  const double phi[3] = {omega[0] * dtv, omega[1] * dtv, omega[2] * dtv};
+  double R[3][3];
+  rotation_matrix(phi, R);
+
+  double *const *const x = atom->x;
+  double *const *const v = atom->v;
+  const imageint *const image = atom->image;
+  double xcm_new[3];
+  for (int k = 0; k < 3; k++) xcm_new[k] = xcm[k] + V[k] * dtv;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!holds(i)) continue;
+    double xu[3], r[3], rn[3], w[3];
+    domain->unmap(x[i], image[i], xu);
+    for (int k = 0; k < 3; k++) r[k] = xu[k] - xcm[k];
+    for (int k = 0; k < 3; k++) rn[k] = R[k][0] * r[0] + R[k][1] * r[1] + R[k][2] * r[2];
+    cross(omega, rn, w);
+    for (int k = 0; k < 3; k++) {
+      x[i][k] += (xcm_new[k] + rn[k]) - xu[k];
+      v[i][k] = V[k] + w[k];
+    }
+  }
+  for (int k = 0; k < 3; k++) x_ref[k] = xcm_new[k];
+}
+
+void FixSDPDMeltPhase::final_integrate()
+{
+  double sums[NSUMS], d[3], I[3][3];
+  body_moments(sums, true);
+  const double M = sums[0];
+  if (!(M > 0.0)) return;
+  body_inertia(sums, d, I);
+  double xcm[3], F[3], T[3], dF[3];
+  for (int k = 0; k < 3; k++) {
+    xcm[k] = x_ref[k] + d[k];
+    F[k] = sums[SUM_F + k];
+  }
+  cross(d, F, dF);
+  for (int k = 0; k < 3; k++) {
+    T[k] = sums[SUM_T + k] - dF[k];
+    P[k] += dth * F[k];
+    L[k] += dth * T[k];
+  }
+  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
+  angular_velocity(I, L, omega);
+  if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
+  set_body_velocities(V, omega, xcm);
+}
+
+/* ----------------------------------------------------------------------
+   Phase change at the end of the step: a solid atom at the end of its melting plateau becomes
+   liquid.  S is kept (the liquid's entropy scale continues the solid's), so T and the thermal
+   energy are continuous; the mechanical energy changes with the rest volume and is booked.
+------------------------------------------------------------------------- */
+
+void FixSDPDMeltPhase::end_of_step()
+{
+  const Material &ms = pair->material(solid_type);
+  const Material &ml = pair->material(liquid_type);
+  const double x_end = ms.x_melt + ms.x_fusion;
+  const int dim = domain->dimension;
+  const double radius_scale = std::pow(ms.rho0 / ml.rho0, 1.0 / dim);
+  int *const type = atom->type;
+  const int *const mask = atom->mask;
+  double *const radius = atom->radius_flag ? atom->radius : nullptr;
+  double local[2] = {0.0, 0.0};    // atoms melted, mechanical energy added
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (type[i] != solid_type || !(mask[i] & groupbit)) continue;
+    if (pair->thermal_x(i) < x_end) continue;
+    const double U_solid = pair->internal_energy(i);
+    type[i] = liquid_type;
+    const double U_liquid = pair->internal_energy(i);
+    if (radius) radius[i] *= radius_scale;
+    local[0] += 1.0;
+    local[1] += U_liquid - U_solid;
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (global[0] > 0.0) {
+    melted_total += (bigint) global[0];
+    booked -= global[1];
+    comm->forward_comm(this);    // ghosts learn the new type (and radius) now
+    if (body == BODY_RIGID) body_from_particles();
+  }
+  body_step = update->ntimestep;
+}
+
+int FixSDPDMeltPhase::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                        int * /*pbc*/)
+{
+  const int *const type = atom->type;
+  const double *const radius = atom->radius_flag ? atom->radius : nullptr;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = type[list[k]];
+    buf[m++] = radius ? radius[list[k]] : 0.0;
+  }
+  return m;
+}
+
+void FixSDPDMeltPhase::unpack_forward_comm(int n, int first, double *buf)
+{
+  int *const type = atom->type;
+  double *const radius = atom->radius_flag ? atom->radius : nullptr;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    type[i] = (int) buf[m++];
+    if (radius) radius[i] = buf[m];
+    m++;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSDPDMeltPhase::compute_scalar()
+{
+  return booked;
+}
+
+// [1] melted mass fraction of the group's solid and liquid atoms, [2] solid atoms of the
+// group, [3] latent heat absorbed by them, [4] booked energy (as the scalar)
+double FixSDPDMeltPhase::compute_vector(int n)
+{
+  if (n == 3) return booked;
+  const int *const type = atom->type;
+  const int *const mask = atom->mask;
+  double local[4] = {0.0, 0.0, 0.0, 0.0};    // mass, melted mass, solid count, latent heat
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int t = type[i];
+    if (t != solid_type && t != liquid_type) continue;
+    const double m = pair->particle_mass(i);
+    const double phi = t == liquid_type ? 1.0 : pair->melt_fraction(i);
+    local[0] += m;
+    local[1] += m * phi;
+    if (t == solid_type) local[2] += 1.0;
+    local[3] += m * phi * T_melt * s_fusion;
+  }
+  double global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  if (n == 0) return global[0] > 0.0 ? global[1] / global[0] : 0.0;
+  if (n == 1) return global[2];
+  return global[3];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDMeltPhase::write_restart(FILE *fp)
+{
+  double list[NRESTART] = {P[0],
+                           P[1],
+                           P[2],
+                           L[0],
+                           L[1],
+                           L[2],
+                           x_ref[0],
+                           x_ref[1],
+                           x_ref[2],
+                           (double) body_step,
+                           booked,
+                           (double) melted_total,
+                           body_valid ? 1.0 : 0.0};
+  if (comm->me == 0) {
+    int size = NRESTART * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), NRESTART, fp);
+  }
+}
+
+void FixSDPDMeltPhase::restart(char *buf)
+{
+  auto list = (double *) buf;
+  for (int k = 0; k < 3; k++) {
+    P[k] = list[k];
+    L[k] = list[3 + k];
+    x_ref[k] = list[6 + k];
+  }
+  body_step = (bigint) list[9];
+  booked = list[10];
+  melted_total = (bigint) list[11];
+  body_valid = list[12] != 0.0;
+}
