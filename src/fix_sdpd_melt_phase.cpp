@@ -138,7 +138,7 @@ void FixSDPDMeltPhase::register_fusion()
                  "threshold uses its cv)", style, solid_type);
     s_fusion = entropy_of_fusion_seed(pair->material(solid_type).cv, latent_heat, T_melt);
   }
-  pair->set_fusion(solid_type, liquid_type, T_melt, s_fusion);
+  pair->set_fusion(solid_type, liquid_type, T_melt, s_fusion, body != BODY_FREE);
 }
 
 void FixSDPDMeltPhase::init()
@@ -151,6 +151,10 @@ void FixSDPDMeltPhase::init()
     if (!pair->has_material(t))
       error->all(FLERR, "fix {}: type {} has no pair sdpd/melt material (pair_coeff {} {} rho0 ...)",
                  style, t, t, t);
+  if (!atom->rmass_flag && atom->mass[solid_type] != atom->mass[liquid_type])
+    error->all(FLERR, "fix {}: types {} and {} have different masses ({} and {}); melting keeps "
+               "a particle's mass, so give the liquid type the solid's mass", style, solid_type,
+               liquid_type, atom->mass[solid_type], atom->mass[liquid_type]);
   // a particle changes type in place: the neighbour lists must hold the same pairs for both
   int dim = 0;
   auto cut = (double **) pair->extract("cut", dim);

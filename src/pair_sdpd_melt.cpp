@@ -356,6 +356,7 @@ void PairSDPDMelt::init_style()
   if (noise_flag && update->dt <= 0.0) error->all(FLERR, "{}: noise needs a timestep > 0", style);
 
   apply_fusion();
+  density_sources.clear();    // the fixes that add density register again in their init()
   find_entropy();
   neighbor->add_request(this);
   // The default skin of units si/cgs (1 mm / 0.1 cm) dwarfs micrometre-scale cutoffs and makes
@@ -393,6 +394,8 @@ double PairSDPDMelt::init_one(int i, int j)
     acoef[i][j] = friction_a_coeff<2>(eta, zeta);
     bcoef[i][j] = friction_b_coeff<2>(eta, zeta);
   }
+  for (const auto &req : fusion)
+    if (req.rigid && i == req.solid && j == req.solid) acoef[i][j] = bcoef[i][j] = 0.0;
   acoef[j][i] = acoef[i][j];
   bcoef[j][i] = bcoef[i][j];
   kappa_ij[i][j] = kappa_ij[j][i] =
@@ -463,10 +466,10 @@ double PairSDPDMelt::entropy_for_temperature(int i, double T) const
 
 /* ---------------------------------------------------------------------- */
 
-void PairSDPDMelt::set_fusion(int solid, int liquid, double T_m, double s_fusion)
+void PairSDPDMelt::set_fusion(int solid, int liquid, double T_m, double s_fusion, bool rigid)
 {
   clear_fusion(solid);
-  fusion.push_back({solid, liquid, T_m, s_fusion});
+  fusion.push_back({solid, liquid, T_m, s_fusion, rigid});
   apply_fusion();
 }
 
@@ -560,6 +563,7 @@ void PairSDPDMelt::compute_number_density()
     comm_stage = STAGE_DENSITY;
     comm->reverse_comm(this);
   }
+  for (auto *src : density_sources) src->add_number_density(numdens);
 }
 
 template <int KERNEL, int DIM, int NEWTON> void PairSDPDMelt::density_loop()

@@ -19,6 +19,14 @@
 
 namespace LAMMPS_NS {
 
+// A boundary that adds to the number density of owned atoms after the kernel sum (the virtual
+// particles of a flat wall: fix sdpd/melt/wall plane).
+class SDPDMeltDensitySource {
+ public:
+  virtual ~SDPDMeltDensitySource() noexcept(false) {}
+  virtual void add_number_density(double *numdens) = 0;
+};
+
 class PairSDPDMelt : public Pair {
  public:
   PairSDPDMelt(class LAMMPS *);
@@ -57,6 +65,8 @@ class PairSDPDMelt : public Pair {
   double particle_mass(int i) const;
   const SDPDMelt::Material &material(int type) const { return mat[type]; }
   int eos_kind() const { return eos; }
+  int kernel_kind() const { return kernel; }
+  double cutoff(int itype, int jtype) const { return cut[itype][jtype]; }
   // Internal energy U(S, V) of owned atom i, with V from the last compute().
   double internal_energy(int i);
   // Entropy that gives owned atom i the temperature T (at its rest volume).
@@ -75,10 +85,19 @@ class PairSDPDMelt : public Pair {
     fnc[i][2] = g[2];
   }
 
+  void add_density_source(SDPDMeltDensitySource *src) { density_sources.push_back(src); }
+  void remove_density_source(SDPDMeltDensitySource *src)
+  {
+    for (auto it = density_sources.begin(); it != density_sources.end();)
+      it = *it == src ? density_sources.erase(it) : it + 1;
+  }
+
   // ---- fusion (fix sdpd/melt/phase) ----------------------------------------------------------
   // A solid type melts into a liquid type at T_m with the specific entropy of fusion s_fusion.
   // The request is kept here so that materials set or reset later (pair_coeff, restart) get it.
-  void set_fusion(int solid, int liquid, double T_m, double s_fusion);
+  // rigid: the solid's particles move as one body, so pairs of them get no friction (and no
+  // friction noise): a rigid body has no internal dissipation.
+  void set_fusion(int solid, int liquid, double T_m, double s_fusion, bool rigid);
   void clear_fusion(int solid);
   // x = S/C - x_ref of owned atom i (its position on the thermal scale of its material)
   double thermal_x(int i);
@@ -132,8 +151,10 @@ class PairSDPDMelt : public Pair {
   struct FusionRequest {
     int solid, liquid;
     double T_m, s_fusion;
+    bool rigid;
   };
   std::vector<FusionRequest> fusion;
+  std::vector<SDPDMeltDensitySource *> density_sources;
   void apply_fusion();
 
   void parse_coeff_keywords(int, char **, SDPDMelt::Material &, int &, double &, int &);

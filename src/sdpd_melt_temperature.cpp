@@ -12,6 +12,8 @@
 #include "group.h"
 #include "pair_sdpd_melt.h"
 
+#include <cmath>
+
 using namespace LAMMPS_NS;
 
 void SDPDMeltTemperature::command(int narg, char **arg)
@@ -40,6 +42,10 @@ void SDPDMeltTemperature::command(int narg, char **arg)
   for (int i = 0; i < nlocal; i++)
     if (mask[i] & groupbit) {
       S[i] = pair->entropy_for_temperature(i, T);
+      if (!std::isfinite(S[i]))
+        error->one(FLERR, "{}: atom {} has type {}, a solid that melts at {}: T = {} is above "
+                   "the melting temperature (set a liquid type, or T <= T_m)", name, atom->tag[i],
+                   type[i], pair->material(type[i]).T_melt, T);
       count++;
     }
   bigint all = 0;

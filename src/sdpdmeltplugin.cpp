@@ -10,6 +10,7 @@
 #include "compute_sdpd_melt_energy.h"
 #include "fix_sdpd_melt_nve.h"
 #include "fix_sdpd_melt_phase.h"
+#include "fix_sdpd_melt_surface.h"
 #include "fix_sdpd_melt_wall.h"
 #include "pair_sdpd_melt.h"
 #include "sdpd_melt_temperature.h"
@@ -22,6 +23,10 @@ Fix *fix_nve_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMelt
 Fix *fix_phase_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new FixSDPDMeltPhase(lmp, narg, arg);
+}
+Fix *fix_surface_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixSDPDMeltSurface(lmp, narg, arg);
 }
 Fix *fix_wall_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltWall(lmp, narg, arg); }
 Compute *compute_atom_creator(LAMMPS *lmp, int narg, char **arg)
@@ -63,6 +68,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &fix_phase_creator, true);
   add(reg, lmp, handle, "fix", "sdpd/melt/wall", "wall particles at a fixed temperature (sdpd-melt)",
       (void *) &fix_wall_creator, true);
+  add(reg, lmp, handle, "fix", "sdpd/melt/surface", "heat from air through free surfaces (sdpd-melt)",
+      (void *) &fix_surface_creator, true);
   add(reg, lmp, handle, "compute", "sdpd/melt/atom", "per-atom SDPD state (sdpd-melt)",
       (void *) &compute_atom_creator, true);
   add(reg, lmp, handle, "compute", "sdpd/melt/energy", "SDPD total energy and entropy (sdpd-melt)",

@@ -7,6 +7,8 @@
 #include "sdpd_kernels.h"
 #include "sdpd_pair_terms.h"
 #include "sdpd_random.h"
+#include "sdpd_rigid.h"
+#include "sdpd_wall.h"
 
 #include <cmath>
 #include <cstdio>
@@ -278,6 +280,206 @@ TEST(friction_coefficients)
   ok &= near_rel("harmonic mean", harmonic_mean(2.1, 0.561), 2 * 2.1 * 0.561 / 2.661, 1e-15);
   return ok;
 }
+
+// ---- melting (physics.md section 4) -----------------------------------------------------------
+
+// Ice and water of physics.md section 7, with the fusion set up as fix sdpd/melt/phase does.
+void ice_and_water(Material &ice, Material &liq, double s_fusion)
+{
+  ice = Material();
+  ice.rho0 = 917.0;
+  ice.c = 2.0;
+  ice.K = ice.rho0 * ice.c * ice.c;
+  ice.cv = 2097.0;
+  ice.T0 = 263.15;    // reference below T_m: the plateau starts at x_melt = ln(T_m / T0) > 0
+  liq = Material();
+  liq.rho0 = 999.84;
+  liq.c = 2.0;
+  liq.K = liq.rho0 * liq.c * liq.c;
+  liq.cv = 4219.9;
+  liq.T0 = 293.15;
+  set_fusion(ice, liq, 273.15, s_fusion);
+}
+
+TEST(fusion_plateau_and_switch)
+{
+  const double L = 333550.0, Tm = 273.15;
+  Material ice, liq;
+  ice_and_water(ice, liq, entropy_of_fusion_exact(L, Tm));
+  const double m = 1e-6, Cs = m * ice.cv, Cl = m * liq.cv;
+  const double V0s = m / ice.rho0, V0l = m / liq.rho0;
+  bool ok = true;
+  // T at the start of the plateau, on it, and T = dU/dS on it (U rises by T_m dS)
+  const double S_m = eos_entropy_for_temperature<EOS_SEPARABLE>(Tm, Cs, ice);
+  ok &= near_rel("T(S_m)", eos_state<EOS_SEPARABLE>(S_m, V0s, V0s, Cs, ice).T, Tm, 1e-13);
+  const double dSf = m * L / Tm;
+  for (double f : {0.1, 0.5, 0.99}) {
+    const double S = S_m + f * dSf, eS = 1e-6 * dSf;
+    ok &= near_rel("T on the plateau", eos_state<EOS_SEPARABLE>(S, V0s, V0s, Cs, ice).T, Tm, 1e-15);
+    const double dUdS = (eos_energy<EOS_SEPARABLE>(S + eS, V0s, V0s, Cs, ice) -
+                         eos_energy<EOS_SEPARABLE>(S - eS, V0s, V0s, Cs, ice)) / (2 * eS);
+    ok &= near_rel("dU/dS on the plateau", dUdS, Tm, 1e-8);
+    ok &= near_rel("melt fraction", melt_fraction(S / Cs - ice.x_ref, ice), f, 1e-12);
+  }
+  // the plateau absorbs exactly m L
+  const double U_start = eos_energy<EOS_SEPARABLE>(S_m, V0s, V0s, Cs, ice);
+  const double U_end = eos_energy<EOS_SEPARABLE>(S_m + dSf, V0s, V0s, Cs, ice);
+  ok &= near_rel("latent heat of the plateau", U_end - U_start, m * L, 1e-12);
+  // at the switch the liquid, same S, has T = T_m and the same thermal energy
+  const double Tl = eos_state<EOS_SEPARABLE>(S_m + dSf, V0l, V0l, Cl, liq).T;
+  ok &= near_rel("liquid T at the switch", Tl, Tm, 1e-12);
+  const double Ul = eos_energy<EOS_SEPARABLE>(S_m + dSf, V0l, V0l, Cl, liq);
+  ok &= near_rel("thermal energy continuous at the switch", Ul, U_end, 1e-12);
+  // heating the liquid on from there costs C_l per kelvin
+  const double S20 = eos_entropy_for_temperature<EOS_SEPARABLE>(Tm + 20.0, Cl, liq);
+  ok &= check(S20 > S_m + dSf, "liquid entropy continues the solid's", S20, S_m + dSf, 0);
+  ok &= near_rel("liquid sensible heat", eos_energy<EOS_SEPARABLE>(S20, V0l, V0l, Cl, liq) - Ul,
+                 20.0 * Cl, 1e-11);
+  // a solid has no entropy above T_m
+  ok &= check(std::isnan(eos_entropy_for_temperature<EOS_SEPARABLE>(Tm + 1.0, Cs, ice)),
+              "no solid above T_m", 0, 0, 0);
+  return ok;
+}
+
+TEST(fusion_heat_steps_are_exact)
+{
+  // entropy_after_heat across the pieces: U(S') - U(S) = Q, for steps that cross the start of
+  // the plateau, stay on it, and cool back off it.
+  const double L = 333550.0, Tm = 273.15;
+  Material ice, liq;
+  ice_and_water(ice, liq, entropy_of_fusion_exact(L, Tm));
+  const double m = 1e-6, Cs = m * ice.cv, V0 = m / ice.rho0;
+  const double S_m = eos_entropy_for_temperature<EOS_SEPARABLE>(Tm, Cs, ice);
+  const double S_cold = eos_entropy_for_temperature<EOS_SEPARABLE>(Tm - 5.0, Cs, ice);
+  bool ok = true;
+  struct Case {
+    double S, Q;
+  } cases[] = {{S_cold, 3.0 * Cs},  {S_cold, 10.0 * Cs},          {S_m + 0.01 * Cs, 0.1 * m * L},
+               {S_m + 0.2 * Cs, -0.5 * Cs * Tm * 0.2}, {S_m + 0.01 * Cs, -4.0 * Cs}, {S_cold, 1e-9 * Cs}};
+  for (const Case &c : cases) {
+    const double S1 = entropy_after_heat<EOS_SEPARABLE>(c.S, c.Q, V0, V0, Cs, ice);
+    const double dU = eos_energy<EOS_SEPARABLE>(S1, V0, V0, Cs, ice) -
+        eos_energy<EOS_SEPARABLE>(c.S, V0, V0, Cs, ice);
+    // round-off of U (about m L) limits the small steps: absolute tolerance 1e-15 U
+    ok &= near_abs("U(S') - U(S) = Q", dU, c.Q, 1e-12 * std::fabs(c.Q) + 1e-15 * m * L);
+  }
+  // 5 K of sensible heat brings cold ice exactly to the start of the plateau
+  const double Q5 = eos_energy<EOS_SEPARABLE>(S_m, V0, V0, Cs, ice) -
+      eos_energy<EOS_SEPARABLE>(S_cold, V0, V0, Cs, ice);
+  ok &= near_rel("sensible heat of ice to T_m", Q5, 5.0 * Cs, 1e-11);
+  return ok;
+}
+
+TEST(fusion_seed_threshold)
+{
+  // eq. (22): S* = C (sqrt(1 + 2 U*/(C T0)) - 1); per unit mass with c = 2097, L = 333550,
+  // T0 = 273.15.  The plateau then absorbs T_m S* = 81 % of L (physics.md section 4).
+  const double c = 2097.0, L = 333550.0, T0 = 273.15;
+  const double s = entropy_of_fusion_seed(c, L, T0);
+  bool ok = near_rel("S* per mass", s, c * (std::sqrt(1.0 + 2.0 * L / (c * T0)) - 1.0), 1e-15);
+  ok &= near_abs("absorbed fraction of L", T0 * s / L, 0.81, 0.005);
+  // the seed's Taylor form (21) with that S* gives back U* exactly
+  ok &= near_rel("eq. (21) at S*", T0 * s + 0.5 * T0 / c * s * s, L, 1e-12);
+  Material ice, liq;
+  ice_and_water(ice, liq, s);
+  ok &= near_rel("plateau length", ice.x_fusion, s / ice.cv, 1e-15);
+  return ok;
+}
+
+TEST(no_tension_eos)
+{
+  Material m = water();
+  m.tension = 0;
+  const double mass = 1e-6, V0 = mass / m.rho0, C = mass * m.cv;
+  bool ok = near_rel("P = P0 when expanded", eos_state<EOS_SEPARABLE>(0.0, 1.1 * V0, V0, C, m).P,
+                     m.P0, 1e-15);
+  ok &= near_rel("compressed as before", eos_state<EOS_SEPARABLE>(0.0, 0.99 * V0, V0, C, m).P,
+                 m.P0 + 0.01 * m.K, 1e-12);
+  // P = -dU/dV on both sides and U is continuous at V0
+  for (double vv : {-0.01, 0.02}) {
+    const double V = V0 * (1 + vv), eV = 1e-6 * V0;
+    const double dUdV = (eos_energy<EOS_TAIT>(0.0, V + eV, V0, C, m) -
+                         eos_energy<EOS_TAIT>(0.0, V - eV, V0, C, m)) / (2 * eV);
+    ok &= near_abs("P = -dU/dV (tait)", eos_state<EOS_TAIT>(0.0, V, V0, C, m).P, -dUdV, 1e-6 * m.K);
+  }
+  ok &= near_abs("U continuous at V0",
+                 eos_energy<EOS_TAIT>(0.0, V0 * (1 + 1e-12), V0, C, m) -
+                     eos_energy<EOS_TAIT>(0.0, V0 * (1 - 1e-12), V0, C, m),
+                 0.0, 1e-9 * m.K * V0);
+  return ok;
+}
+
+// ---- rigid body and flat wall -------------------------------------------------------------------
+
+TEST(rigid_angular_velocity_and_rotation)
+{
+  // a box of point masses: I from the moments, omega = I^-1 L recovered for a random L
+  double mom[BODY_MOMENTS] = {0};
+  const double pts[4][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 2, 0.5}, {0, -2, -0.5}};
+  for (const auto &p : pts) add_point_mass(1.5, p, mom);
+  double d[3], I[3][3];
+  body_inertia(mom, d, I);
+  const double omega_true[3] = {0.3, -0.2, 0.7};
+  double L[3] = {0, 0, 0};
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) L[a] += I[a][b] * omega_true[b];
+  double omega[3];
+  angular_velocity(I, L, omega);
+  bool ok = true;
+  for (int k = 0; k < 3; k++) ok &= near_abs("omega", omega[k], omega_true[k], 1e-12);
+  // a single particle: no rotation, no NaN
+  double one[BODY_MOMENTS] = {0};
+  const double p0[3] = {0.2, 0.1, 0.0};
+  add_point_mass(2.0, p0, one);
+  body_inertia(one, d, I);
+  angular_velocity(I, L, omega);
+  ok &= near_abs("one particle: omega = 0", std::fabs(omega[0]) + std::fabs(omega[1]) + std::fabs(omega[2]), 0, 0);
+  ok &= near_abs("centre of mass", d[0], 0.2, 1e-15);
+  // rotation matrices are orthogonal and rotate about the axis
+  const double phi[3] = {0.0, 0.0, 0.5 * M_PI};
+  double R[3][3];
+  rotation_matrix(phi, R);
+  ok &= near_abs("Rz(90) x = y", R[1][0], 1.0, 1e-15);
+  const double phi2[3] = {0.3, -1.1, 0.4};
+  rotation_matrix(phi2, R);
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) {
+      double dot = 0;
+      for (int k = 0; k < 3; k++) dot += R[k][a] * R[k][b];
+      ok &= near_abs("R^T R = 1", dot, a == b ? 1.0 : 0.0, 1e-15);
+    }
+  return ok;
+}
+
+bool wall_integrals_check(int kernel, int dim)
+{
+  // At y = 0 the half-space holds half of the full-space integrals:
+  //   int F dV = area(unit sphere) int r^(D-1) F dr;  int F |z| dV = c_D int r^D F dr
+  // with c_3 = 2 pi (int |cos| over the sphere), c_2 = 4 (int |cos| over the circle).
+  const double h = 1.7;
+  const KernelCoeffs k = kernel_coeffs(kernel, dim, h);
+  const double sphere = dim == 3 ? 4.0 * M_PI : 2.0 * M_PI, cabs = dim == 3 ? 2.0 * M_PI : 4.0;
+  const double full_I = sphere * integrate([&](double r) { return std::pow(r, dim - 1) * kernel_f_any(kernel, r, k); }, 0, h);
+  const double full_J = cabs * integrate([&](double r) { return std::pow(r, dim) * kernel_f_any(kernel, r, k); }, 0, h);
+  double K, I, J;
+  wall_integrals(kernel, dim, h, 0.0, K, I, J);
+  bool ok = near_rel("K(0) = 1/2 (W is normalised)", K, 0.5, 1e-6);
+  ok &= near_rel("I(0) = half of int F dV", I, 0.5 * full_I, 1e-6);
+  ok &= near_rel("J(0) = half of int F |z| dV", J, 0.5 * full_J, 1e-6);
+  wall_integrals(kernel, dim, h, h, K, I, J);
+  ok &= near_abs("I(h) = 0", I, 0.0, 0.0);
+  WallTable t;
+  t.build(kernel, dim, h, 65);
+  double Ka, Ia, Ja, Kb, Ib, Jb;
+  t.lookup(0.3 * h, Ka, Ia, Ja);
+  wall_integrals(kernel, dim, h, 0.3 * h, Kb, Ib, Jb);
+  ok &= near_rel("table interpolation", Ia, Ib, 1e-3);
+  ok &= near_rel("table interpolation K", Ka, Kb, 1e-3);
+  return ok;
+}
+
+TEST(wall_integrals_wendland_2d) { return wall_integrals_check(KERNEL_WENDLAND_C2, 2); }
+TEST(wall_integrals_lucy_3d) { return wall_integrals_check(KERNEL_LUCY, 3); }
 
 }    // namespace
 
