@@ -108,7 +108,9 @@ FixSDPDMeltPhase::FixSDPDMeltPhase(LAMMPS *lmp, int narg, char **arg) :
   P[0] = P[1] = P[2] = L[0] = L[1] = L[2] = x_ref[0] = x_ref[1] = x_ref[2] = 0.0;
 
   // register now, so that sdpd/melt/temperature before the first run sees the fusion scale
-  if (force->pair_match("^sdpd/melt", 0)) register_fusion();
+  // (init() registers again, once every pair_coeff is known)
+  auto p = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
+  if (p && (threshold == THRESHOLD_EXACT || p->has_material(solid_type))) register_fusion();
 }
 
 FixSDPDMeltPhase::~FixSDPDMeltPhase()

@@ -735,7 +735,10 @@ def summary(run_dir: str | Path, scene: Scene | None = None,
 def _pct(value: float | None, signed: bool = True) -> str:
     if value is None:
         return "n/a"
-    return f"{value * 100:+.3f} %" if signed else f"{value * 100:.3f} %"
+    pct = value * 100
+    # small errors (the budget closes to round-off) in scientific notation, not as 0.000 %
+    fmt = ("+.3g" if signed else ".3g") if abs(pct) < 0.01 and pct != 0 else ("+.3f" if signed else ".3f")
+    return f"{pct:{fmt}} %"
 
 
 def _g(value: float | None, unit: str = "") -> str:

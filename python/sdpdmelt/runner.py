@@ -57,8 +57,15 @@ _BINOPS: dict[type, Callable[[float, float], float]] = {
 }
 
 
+_FUNCS = {
+    "round": lambda x: float(numpy.floor(x + 0.5)), "floor": numpy.floor, "ceil": numpy.ceil,
+    "sqrt": numpy.sqrt, "exp": numpy.exp, "ln": numpy.log, "log": numpy.log10, "abs": abs,
+}
+
+
 def _eval_expr(expr: str, values: Mapping[str, str]) -> float | None:
-    """Evaluate a simple LAMMPS equal-style expression (numbers, + - * / ^ %, v_name)."""
+    """Evaluate a simple LAMMPS equal-style expression (numbers, + - * / ^ %, v_name, and the
+    functions round floor ceil sqrt exp ln log abs)."""
     expr = re.sub(r"\bv_(\w+)", lambda m: f"({values[m.group(1)]})" if m.group(1) in values else "nan_", expr)
     expr = expr.replace("^", "**")
 
@@ -72,6 +79,9 @@ def _eval_expr(expr: str, values: Mapping[str, str]) -> float | None:
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.UAdd, ast.USub)):
             v = ev(node.operand)
             return -v if isinstance(node.op, ast.USub) else v
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                and node.func.id in _FUNCS and len(node.args) == 1 and not node.keywords):
+            return float(_FUNCS[node.func.id](ev(node.args[0])))
         raise ValueError(expr)
 
     try:
