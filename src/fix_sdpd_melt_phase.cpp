@@ -95,11 +95,11 @@ FixSDPDMeltPhase::FixSDPDMeltPhase(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extscalar = 1;
   extvector = -1;
-  extlist = new int[size_vector]{0, 1, 1, 1};
+  extlist = new int[size_vector]{0, 1, 1, 1, 1};
   energy_global_flag = 1;
   thermo_energy = 1;    // the booked energy is part of the total (fix_modify energy no: not)
   restart_global = 1;
@@ -108,9 +108,8 @@ FixSDPDMeltPhase::FixSDPDMeltPhase(LAMMPS *lmp, int narg, char **arg) :
   P[0] = P[1] = P[2] = L[0] = L[1] = L[2] = x_ref[0] = x_ref[1] = x_ref[2] = 0.0;
 
   // register now, so that sdpd/melt/temperature before the first run sees the fusion scale
-  // (init() registers again, once every pair_coeff is known)
-  auto p = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
-  if (p && (threshold == THRESHOLD_EXACT || p->has_material(solid_type))) register_fusion();
+  // (init() registers again, with the pair style of the run)
+  if (force->pair_match("^sdpd/melt", 0)) register_fusion();
 }
 
 FixSDPDMeltPhase::~FixSDPDMeltPhase()
@@ -132,15 +131,9 @@ void FixSDPDMeltPhase::register_fusion()
 {
   pair = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
   if (!pair) error->all(FLERR, "fix {} needs pair_style sdpd/melt", style);
-  if (threshold == THRESHOLD_EXACT) {
-    s_fusion = entropy_of_fusion_exact(latent_heat, T_melt);
-  } else {
-    if (!pair->has_material(solid_type))
-      error->all(FLERR, "fix {} threshold seed: solid type {} needs its pair_coeff first (the "
-                 "threshold uses its cv)", style, solid_type);
-    s_fusion = entropy_of_fusion_seed(pair->material(solid_type).cv, latent_heat, T_melt);
-  }
-  pair->set_fusion(solid_type, liquid_type, T_melt, s_fusion, body != BODY_FREE);
+  pair->set_fusion(solid_type, liquid_type, T_melt, latent_heat, threshold == THRESHOLD_SEED,
+                   body != BODY_FREE);
+  s_fusion = pair->entropy_of_fusion(solid_type);    // 0 until the solid has its pair_coeff
 }
 
 void FixSDPDMeltPhase::init()
@@ -165,10 +158,39 @@ void FixSDPDMeltPhase::init()
       error->all(FLERR, "fix {}: the cutoffs of types {} and {} with type {} differ ({} and {}); "
                  "a melting particle keeps its neighbour list, so they must be equal",
                  style, solid_type, liquid_type, k, cut[solid_type][k], cut[liquid_type][k]);
-  for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase"))
-    if (fix != this && dynamic_cast<FixSDPDMeltPhase *>(fix)->solid_type == solid_type)
+  for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase")) {
+    if (fix == this) continue;
+    auto other = dynamic_cast<FixSDPDMeltPhase *>(fix);
+    if (other->solid_type == solid_type)
       error->all(FLERR, "fix {}: fixes {} and {} both melt type {}", style, id, fix->id,
                  solid_type);
+    if (other->liquid_type == liquid_type)
+      error->all(FLERR, "fix {}: fixes {} and {} both melt into type {} (a liquid type has one "
+                 "entropy scale, that of its solid)", style, id, fix->id, liquid_type);
+    if (other->solid_type == liquid_type || other->liquid_type == solid_type)
+      error->all(FLERR, "fix {}: type {} is the solid of one of fixes {} and {} and the liquid "
+                 "of the other", style, other->solid_type == liquid_type ? liquid_type : solid_type,
+                 id, fix->id);
+  }
+  // every solid atom must be able to melt, and its entropy must be integrated
+  int outside = 0, unintegrated = 0;
+  auto nves = modify->get_fix_by_style("^sdpd/melt/nve");
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != solid_type) continue;
+    if (!(atom->mask[i] & groupbit)) outside = 1;
+    bool integrated = false;
+    for (auto *nve : nves) integrated |= (atom->mask[i] & nve->groupbit) != 0;
+    if (!integrated) unintegrated = 1;
+  }
+  int flags[2] = {outside, unintegrated}, any[2];
+  MPI_Allreduce(flags, any, 2, MPI_INT, MPI_MAX, world);
+  if (any[0])
+    error->all(FLERR, "fix {}: atoms of type {} outside group {} would sit on the melting "
+               "plateau for ever; put every atom of the solid type in the group", style,
+               solid_type, group->names[igroup]);
+  if (any[1])
+    error->all(FLERR, "fix {}: atoms of type {} are in no fix sdpd/melt/nve group, so their "
+               "entropy would never change", style, solid_type);
   reset_dt();
 }
 
@@ -186,9 +208,30 @@ void FixSDPDMeltPhase::setup(int /*vflag*/)
     double **v = atom->v;
     for (int i = 0; i < atom->nlocal; i++)
       if (holds(i)) v[i][0] = v[i][1] = v[i][2] = 0.0;
-  } else if (body == BODY_RIGID && !(body_valid && body_step == update->ntimestep)) {
-    // a new body from the particles: their velocities become its rigid motion
-    body_from_particles();
+  } else if (body == BODY_RIGID) {
+    // a new body from the particles (their velocities become its rigid motion), unless this
+    // continues the last step and nothing (a velocity command) has changed the particles
+    const double P_kept[3] = {P[0], P[1], P[2]}, L_kept[3] = {L[0], L[1], L[2]};
+    const bool continuing = body_valid && body_step == update->ntimestep;
+    body_from_particles(!continuing);
+    if (continuing) {
+      double dP = 0.0, dL = 0.0, nP = 0.0, nL = 0.0;
+      for (int k = 0; k < 3; k++) {
+        dP += (P[k] - P_kept[k]) * (P[k] - P_kept[k]);
+        dL += (L[k] - L_kept[k]) * (L[k] - L_kept[k]);
+        nP += P_kept[k] * P_kept[k];
+        nL += L_kept[k] * L_kept[k];
+      }
+      // round-off of the sums only: keep the exact state of the last step
+      if (dP <= 1e-20 * nP + 1e-300 && dL <= 1e-20 * nL + 1e-300) {
+        for (int k = 0; k < 3; k++) {
+          P[k] = P_kept[k];
+          L[k] = L_kept[k];
+        }
+      } else {
+        body_from_particles(true);
+      }
+    }
   }
 }
 
@@ -223,9 +266,10 @@ void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
   MPI_Allreduce(local, sums, NSUMS, MPI_DOUBLE, MPI_SUM, world);
 }
 
-// Momentum and angular momentum of the body from its particles; the particles then move with
-// the body.  Used at set-up and when particles have left the body by melting.
-void FixSDPDMeltPhase::body_from_particles()
+// Momentum and angular momentum of the body from its particles; with set_velocities the
+// particles then move with the body.  Used at set-up and when particles have left the body by
+// melting (the others then already move rigidly: their velocities are left alone).
+void FixSDPDMeltPhase::body_from_particles(bool set_velocities)
 {
   double sums[NSUMS], d[3], I[3][3];
   body_moments(sums, false);
@@ -246,7 +290,7 @@ void FixSDPDMeltPhase::body_from_particles()
   double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
   angular_velocity(I, L, omega);
   if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
-  set_body_velocities(V, omega, xcm);
+  if (set_velocities) set_body_velocities(V, omega, xcm);
   for (int k = 0; k < 3; k++) x_ref[k] = xcm[k];
 }
 
@@ -373,7 +417,7 @@ void FixSDPDMeltPhase::end_of_step()
     melted_total += (bigint) global[0];
     booked -= global[1];
     comm->forward_comm(this);    // ghosts learn the new type (and radius) now
-    if (body == BODY_RIGID) body_from_particles();
+    if (body == BODY_RIGID) body_from_particles(false);
   }
   body_step = update->ntimestep;
 }
@@ -411,10 +455,12 @@ double FixSDPDMeltPhase::compute_scalar()
 }
 
 // [1] melted mass fraction of the group's solid and liquid atoms, [2] solid atoms of the
-// group, [3] latent heat absorbed by them, [4] booked energy (as the scalar)
+// group, [3] latent heat absorbed by them, [4] booked energy (as the scalar), [5] atoms melted
+// since the fix was defined
 double FixSDPDMeltPhase::compute_vector(int n)
 {
   if (n == 3) return booked;
+  if (n == 4) return (double) melted_total;
   const int *const type = atom->type;
   const int *const mask = atom->mask;
   double local[4] = {0.0, 0.0, 0.0, 0.0};    // mass, melted mass, solid count, latent heat

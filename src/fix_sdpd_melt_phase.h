@@ -48,6 +48,8 @@ class FixSDPDMeltPhase : public Fix {
     return body != BODY_FREE && (atom->mask[i] & groupbit) && atom->type[i] == solid_type;
   }
   double specific_entropy_of_fusion() const { return s_fusion; }
+  // (re)register the fusion with the pair (sdpd/melt/temperature calls it before it sets S)
+  void register_fusion();
 
  protected:
   class PairSDPDMelt *pair;
@@ -62,9 +64,8 @@ class FixSDPDMeltPhase : public Fix {
   bigint body_step;
   bool body_valid;
 
-  void register_fusion();
   void body_moments(double *sums, bool with_forces);
-  void body_from_particles();
+  void body_from_particles(bool set_velocities);
   void set_body_velocities(const double *V, const double *omega, const double *xcm);
 };
 

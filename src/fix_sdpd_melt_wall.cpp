@@ -198,7 +198,8 @@ void FixSDPDMeltWall::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
-   plane wall: conduction 2 kappa_iw (T_w - T_i) I(y) / d_i, pressure 2 P_i J(y) / d_i, reflection
+   plane wall: conduction 2 kappa_iw (T_w - T_i) I(y) / d_i, pressure (P_i/d_i^2 + P_i/d0^2) d0 J(y),
+   number density d0 K(y), reflection
 ------------------------------------------------------------------------- */
 
 double FixSDPDMeltWall::plane_power(bool apply, double dt)

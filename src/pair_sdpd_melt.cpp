@@ -354,6 +354,9 @@ void PairSDPDMelt::init_style()
     error->all(FLERR,
                "{} needs fix sdpd/melt/nve: without it the entropy would never be advanced", style);
   if (noise_flag && update->dt <= 0.0) error->all(FLERR, "{}: noise needs a timestep > 0", style);
+  if (!tension_flag && eos == EOS_TAYLOR)
+    error->all(FLERR, "{}: tension no is not available with eos taylor (use separable or tait)",
+               style);
 
   apply_fusion();
   density_sources.clear();    // the fixes that add density register again in their init()
@@ -466,11 +469,20 @@ double PairSDPDMelt::entropy_for_temperature(int i, double T) const
 
 /* ---------------------------------------------------------------------- */
 
-void PairSDPDMelt::set_fusion(int solid, int liquid, double T_m, double s_fusion, bool rigid)
+void PairSDPDMelt::set_fusion(int solid, int liquid, double T_m, double L, bool seed, bool rigid)
 {
   clear_fusion(solid);
-  fusion.push_back({solid, liquid, T_m, s_fusion, rigid});
+  fusion.push_back({solid, liquid, T_m, L, seed, rigid});
   apply_fusion();
+}
+
+double PairSDPDMelt::entropy_of_fusion(int solid) const
+{
+  for (const auto &req : fusion)
+    if (req.solid == solid && has_material(solid))
+      return req.seed ? entropy_of_fusion_seed(mat[solid].cv, req.L, req.T_m)
+                      : entropy_of_fusion_exact(req.L, req.T_m);
+  return 0.0;
 }
 
 void PairSDPDMelt::clear_fusion(int solid)
@@ -484,10 +496,14 @@ void PairSDPDMelt::apply_fusion()
 {
   if (!allocated) return;
   for (int t = 1; t <= atom->ntypes; t++) SDPDMelt::clear_fusion(mat[t]);
-  for (const auto &req : fusion)
-    if (req.solid <= atom->ntypes && req.liquid <= atom->ntypes && mat_set[req.solid] &&
-        mat_set[req.liquid])
-      SDPDMelt::set_fusion(mat[req.solid], mat[req.liquid], req.T_m, req.s_fusion);
+  for (const auto &req : fusion) {
+    if (req.solid > atom->ntypes || req.liquid > atom->ntypes || !mat_set[req.solid] ||
+        !mat_set[req.liquid])
+      continue;
+    SDPDMelt::set_fusion(mat[req.solid], mat[req.liquid], req.T_m, entropy_of_fusion(req.solid));
+    // a rigid body has no internal friction; init_one() does the same at every run
+    if (req.rigid) acoef[req.solid][req.solid] = bcoef[req.solid][req.solid] = 0.0;
+  }
 }
 
 double PairSDPDMelt::thermal_x(int i)

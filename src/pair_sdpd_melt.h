@@ -93,11 +93,15 @@ class PairSDPDMelt : public Pair {
   }
 
   // ---- fusion (fix sdpd/melt/phase) ----------------------------------------------------------
-  // A solid type melts into a liquid type at T_m with the specific entropy of fusion s_fusion.
-  // The request is kept here so that materials set or reset later (pair_coeff, restart) get it.
+  // A solid type melts into a liquid type at T_m with latent heat L (energy/mass); seed: the
+  // seed's eq. (22) instead of the exact entropy of fusion L / T_m (it needs the solid's cv, so
+  // it is evaluated whenever the materials change).  The request is kept here so that materials
+  // set or reset later (pair_coeff, restart) get it.
   // rigid: the solid's particles move as one body, so pairs of them get no friction (and no
   // friction noise): a rigid body has no internal dissipation.
-  void set_fusion(int solid, int liquid, double T_m, double s_fusion, bool rigid);
+  void set_fusion(int solid, int liquid, double T_m, double L, bool seed, bool rigid);
+  // specific entropy of fusion of a solid type's request (0 if none or no material yet)
+  double entropy_of_fusion(int solid) const;
   void clear_fusion(int solid);
   // x = S/C - x_ref of owned atom i (its position on the thermal scale of its material)
   double thermal_x(int i);
@@ -150,8 +154,9 @@ class PairSDPDMelt : public Pair {
 
   struct FusionRequest {
     int solid, liquid;
-    double T_m, s_fusion;
-    bool rigid;
+    double T_m, L;
+    bool seed, rigid;
+    double s_fusion() const;
   };
   std::vector<FusionRequest> fusion;
   std::vector<SDPDMeltDensitySource *> density_sources;

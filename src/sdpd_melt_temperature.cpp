@@ -9,7 +9,9 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "fix_sdpd_melt_phase.h"
 #include "group.h"
+#include "modify.h"
 #include "pair_sdpd_melt.h"
 
 #include <cmath>
@@ -37,6 +39,9 @@ void SDPDMeltTemperature::command(int narg, char **arg)
     if ((mask[i] & groupbit) && !pair->material(type[i]).T0)
       error->one(FLERR, "{}: atom {} has type {}, which has no sdpd/melt material", name,
                  atom->tag[i], type[i]);
+  // the phase fixes put the entropy scale of their liquids in place before S is set
+  for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase"))
+    dynamic_cast<FixSDPDMeltPhase *>(fix)->register_fusion();
   double *S = pair->entropy();
   bigint count = 0;
   for (int i = 0; i < nlocal; i++)

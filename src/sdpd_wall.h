@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    sdpd-melt: the flat wall of fix sdpd/melt/wall (plane mode).
 
-   The wall is a half-space of virtual particles at the particle's own number density d and at
+   The wall is a half-space of virtual particles at the particle's rest number density d0 and at
    the wall temperature.  Summing the pair terms over them gives integrals over the half-space
    beyond the plane, at normal distance y (d0 = 1/V0, the particle's rest number density):
      K(y) = int W dV                 number density:  d_i += d0 K(y)

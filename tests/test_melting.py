@@ -87,8 +87,12 @@ def test_cold_ice_takes_sensible_heat_first(run_deck: RunDeck) -> None:
 
 # ---- the rigid ice body ----------------------------------------------------------------------
 
-def test_rigid_body_momentum_changes_only_by_external_force(run_deck: RunDeck) -> None:
-    res = run_deck("rigid_free.lmp", name="rigid", nsteps=400)
+@pytest.mark.parametrize("early", ["no", "yes"])
+def test_rigid_body_momentum_changes_only_by_external_force(run_deck: RunDeck,
+                                                            early: str) -> None:
+    # early = yes: fix phase is defined before pair_style (it registers with the pair only in
+    # its init(), after the pair's init_one(): the body must still have no internal friction)
+    res = run_deck("rigid_free.lmp", name=f"rigid-{early}", nsteps=400, early=early)
     th = thermo(res.log_path)
     mass, t = th["v_M"][0], th["Time"]
     g = 9.81
@@ -291,6 +295,19 @@ BAD = [
     (["fix s all sdpd/melt/surface -1 293"], ["h_c = -1 is out of range"]),
     (["fix s all sdpd/melt/surface 5 0"], ["T_air = 0 is out of range"]),
     (["fix s all sdpd/melt/surface 5"], ["expected h_c T_air"]),
+    ([NVE, "group some id 1:10", "fix ph some sdpd/melt/phase 1 2 273.15 333550", "run 0"],
+     ["outside group some would sit on the melting plateau"]),
+    (["group some id 1:10", "fix nve some sdpd/melt/nve",
+      "fix ph all sdpd/melt/phase 1 2 273.15 333550", "run 0"], ["in no fix sdpd/melt/nve group"]),
+    ([NVE, "set group all type/fraction 3 0.5 4321",
+      "fix ph all sdpd/melt/phase 1 2 273.15 333550",
+      "fix ph2 all sdpd/melt/phase 3 2 273.15 333550", "run 0"], ["both melt into type 2"]),
+    ([NVE, "fix ph all sdpd/melt/phase 1 2 273.15 333550",
+      "fix ph2 all sdpd/melt/phase 2 3 273.15 333550", "run 0"],
+     ["is the solid of one of fixes"]),
+    (["pair_style sdpd/melt 2.5e-4 noise no eos taylor tension no",
+      "pair_coeff * * rho0 917 c 1 cv 2097 eta 1e-3 kappa 2.1 T0 273.15", NVE, "run 0"],
+     ["tension no is not available with eos taylor"]),
 ]
 
 
