@@ -53,11 +53,7 @@ void FixSDPDMeltNVE::init()
   pair = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
   if (!pair) error->all(FLERR, "fix {} needs pair_style sdpd/melt (alone or in hybrid)", style);
   // every atom it integrates needs an sdpd/melt material (its entropy equation)
-  int bad = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !pair->has_material(atom->type[i])) bad = atom->type[i];
-  int bad_any = 0;
-  MPI_Allreduce(&bad, &bad_any, 1, MPI_INT, MPI_MAX, world);
+  const int bad_any = pair->type_without_material(groupbit);
   if (bad_any)
     error->all(FLERR,
                "fix {}: group {} has atoms of type {}, which has no pair sdpd/melt material "

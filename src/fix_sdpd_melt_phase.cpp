@@ -315,14 +315,17 @@ void FixSDPDMeltPhase::set_body_velocities(const double *V, const double *omega,
    half kick after the new forces.  omega = I^-1 L with I of the current orientation.
 ------------------------------------------------------------------------- */
 
-void FixSDPDMeltPhase::initial_integrate(int /*vflag*/)
+// Half kick of P and L with the force and the torque about the centre of mass of the forces on
+// the body's atoms; gives the body's centre of mass, velocity and angular velocity after it.
+// False for an empty body.
+bool FixSDPDMeltPhase::half_kick(double *xcm, double *V, double *omega)
 {
   double sums[NSUMS], d[3], I[3][3];
   body_moments(sums, true);
   const double M = sums[0];
-  if (!(M > 0.0)) return;
+  if (!(M > 0.0)) return false;
   body_inertia(sums, d, I);
-  double xcm[3], F[3], T[3], dF[3];
+  double F[3], T[3], dF[3];
   for (int k = 0; k < 3; k++) {
     xcm[k] = x_ref[k] + d[k];
     F[k] = sums[SUM_F + k];
@@ -332,10 +335,17 @@ void FixSDPDMeltPhase::initial_integrate(int /*vflag*/)
     T[k] = sums[SUM_T + k] - dF[k];    // torque about the centre of mass
     P[k] += dth * F[k];
     L[k] += dth * T[k];
+    V[k] = P[k] / M;
   }
-  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
   angular_velocity(I, L, omega);
   if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
+  return true;
+}
+
+void FixSDPDMeltPhase::initial_integrate(int /*vflag*/)
+{
+  double xcm[3], V[3], omega[3];
+  if (!half_kick(xcm, V, omega)) return;
   const double phi[3] = {omega[0] * dtv, omega[1] * dtv, omega[2] * dtv};
   double R[3][3];
   rotation_matrix(phi, R);
@@ -362,26 +372,8 @@ void FixSDPDMeltPhase::initial_integrate(int /*vflag*/)
 
 void FixSDPDMeltPhase::final_integrate()
 {
-  double sums[NSUMS], d[3], I[3][3];
-  body_moments(sums, true);
-  const double M = sums[0];
-  if (!(M > 0.0)) return;
-  body_inertia(sums, d, I);
-  double xcm[3], F[3], T[3], dF[3];
-  for (int k = 0; k < 3; k++) {
-    xcm[k] = x_ref[k] + d[k];
-    F[k] = sums[SUM_F + k];
-  }
-  cross(d, F, dF);
-  for (int k = 0; k < 3; k++) {
-    T[k] = sums[SUM_T + k] - dF[k];
-    P[k] += dth * F[k];
-    L[k] += dth * T[k];
-  }
-  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
-  angular_velocity(I, L, omega);
-  if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
-  set_body_velocities(V, omega, xcm);
+  double xcm[3], V[3], omega[3];
+  if (half_kick(xcm, V, omega)) set_body_velocities(V, omega, xcm);
 }
 
 /* ----------------------------------------------------------------------

@@ -66,6 +66,7 @@ class FixSDPDMeltPhase : public Fix {
 
   void body_moments(double *sums, bool with_forces);
   void body_from_particles(bool set_velocities);
+  bool half_kick(double *xcm, double *V, double *omega);
   void set_body_velocities(const double *V, const double *omega, const double *xcm);
 };
 

@@ -56,10 +56,7 @@ void FixSDPDMeltSurface::init()
 {
   pair = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
   if (!pair) error->all(FLERR, "fix {} needs pair_style sdpd/melt", style);
-  int bad = 0, bad_any = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !pair->has_material(atom->type[i])) bad = atom->type[i];
-  MPI_Allreduce(&bad, &bad_any, 1, MPI_INT, MPI_MAX, world);
+  const int bad_any = pair->type_without_material(groupbit);
   if (bad_any)
     error->all(FLERR, "fix {}: group {} has atoms of type {}, which has no pair sdpd/melt material",
                style, group->names[igroup], bad_any);

@@ -98,11 +98,7 @@ void FixSDPDMeltWall::init()
   if (!pair) error->all(FLERR, "fix {} needs pair_style sdpd/melt", style);
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
-  int bad = 0;
-  for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & groupbit) && !pair->has_material(atom->type[i])) bad = atom->type[i];
-  int bad_any = 0;
-  MPI_Allreduce(&bad, &bad_any, 1, MPI_INT, MPI_MAX, world);
+  const int bad_any = pair->type_without_material(groupbit);
   if (bad_any)
     error->all(FLERR, "fix {}: group {} has atoms of type {}, which has no pair sdpd/melt material",
                style, group->names[igroup], bad_any);

@@ -441,6 +441,15 @@ double *PairSDPDMelt::entropy()
   return atom->dvector[entropy_index];
 }
 
+int PairSDPDMelt::type_without_material(int groupbit) const
+{
+  int bad = 0, bad_any = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && !has_material(atom->type[i])) bad = MAX(bad, atom->type[i]);
+  MPI_Allreduce(&bad, &bad_any, 1, MPI_INT, MPI_MAX, world);
+  return bad_any;
+}
+
 double PairSDPDMelt::particle_mass(int i) const
 {
   return atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
