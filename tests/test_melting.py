@@ -107,6 +107,31 @@ def test_rigid_body_momentum_changes_only_by_external_force(run_deck: RunDeck,
     assert np.all(np.abs(lz - lz[0]) < 1e-9 * lz[0]), np.abs(lz - lz[0]).max() / lz[0]
 
 
+def test_rigid_ice_floats(run_deck: RunDeck) -> None:
+    # Archimedes: submerged fraction rho_ice / rho_water = 0.917.  Measured 0.867 at dx = 0.1 mm
+    # after 0.3 s, 0.865 after 1 s (the block settles within 0.15 s): the ice floats 5.7 % high, from the
+    # pressure the number density gives ice particles next to the denser-packed water.  The
+    # water level is known to +-dx/2 (+-3 % of the block height).  Bounds: 0.80-0.97, and the
+    # block must stay put (not sink to the plate, not drift up).
+    res = run_deck("float.lmp", name="float", time=0.3)
+    th = thermo(res.log_path)
+    ybot = th["v_ybot"]
+    assert np.ptp(ybot[len(ybot) // 2:]) < 2e-6, np.ptp(ybot[len(ybot) // 2:])    # at rest
+    fr = read_dump(res.log_path.parent / "float.dump")[-1][1]
+    water = fr["type"] == 2
+    far = water & ((fr["x"] < 1.5e-3) | (fr["x"] > 4.5e-3))
+    dx, dxw = 1e-4, 1e-4 * math.sqrt(917 / 999.84)
+    level = np.sort(fr["y"][far])[-20:].mean() + dxw / 2    # the top row, far from the block
+    ice = fr["type"] == 1
+    bottom, top = fr["y"][ice].min() - dx / 2, fr["y"][ice].max() + dx / 2
+    # rigid and barely tilted: the bounding box grows by 1.2e-6 m at the measured tilt
+    assert top - bottom == pytest.approx(1.6e-3, rel=1e-2)
+    fraction = (level - bottom) / (top - bottom)
+    print(f"submerged fraction {fraction:.4f}")
+    assert 0.80 < fraction < 0.97, fraction
+    assert bottom > 2 * dx, bottom    # water under the ice
+
+
 # ---- walls and the surface heat flux ---------------------------------------------------------
 
 WATER_E = math.sqrt(0.561 * 999.84 * 4219.9)    # effusivity sqrt(k rho c)
