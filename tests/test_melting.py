@@ -211,6 +211,26 @@ def test_ice_block_conserves_particles_and_stays_above_the_plate(
     assert np.abs(d1 - d0).max() < 1e-12, np.abs(d1 - d0).max()    # metres; dx = 2.5e-4
 
 
+@pytest.mark.parametrize("body", ["pinned", "free"])
+def test_ice_block_other_bodies(tmp_path: Path, body: str) -> None:
+    # pinned (the seed's algorithm): the solid particles never move; free: ice is a viscous
+    # fluid.  Both keep the energy budget (measured about 1e-9; bound 1 %).
+    work = _scene(tmp_path, body, 2, body=body, time=0.5)
+    th = thermo(work / "log.ice-block")
+    gained = th["v_dU"] + th["v_ke"] + th["v_pe"]
+    rel = np.abs(gained[1:] - th["v_heatin"][1:]) / th["v_heatin"][1:]
+    assert rel.max() < 0.01, rel.max()
+    assert th["v_melted"][-1] > 0.05
+    frames = read_dump(work / "ice.dump")
+    first, last = frames[0][1], frames[-1][1]
+    solid = last["type"] == 1
+    moved = np.hypot(last["x"][solid] - first["x"][solid], last["y"][solid] - first["y"][solid])
+    if body == "pinned":
+        assert moved.max() == 0.0, moved.max()
+    else:
+        assert moved.max() > 1e-6, moved.max()    # the free ice slumps under gravity
+
+
 def test_melted_fraction_history_same_on_1_and_2_ranks(scene_runs: dict[int, Path]) -> None:
     a = thermo(scene_runs[1] / "log.ice-block")
     b = thermo(scene_runs[2] / "log.ice-block")
