@@ -51,13 +51,23 @@ def d1_right(f: Callable[[float], float], x: float, h: float) -> float:
     return -d1_left(lambda s: f(2 * x - s), x, h)
 
 
-def gauss(a: float, b: float, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Gauss-Legendre nodes and weights on [a, b]."""
+def gauss(a: float, b: float, n: int, panels: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Composite Gauss-Legendre nodes and weights on [a, b]: n nodes on each of the panels."""
     x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (b - a) * x + 0.5 * (a + b), 0.5 * (b - a) * w
+    edges = np.linspace(a, b, panels + 1)
+    half, mid = 0.5 * np.diff(edges), 0.5 * (edges[1:] + edges[:-1])
+    return (np.outer(half, x) + mid[:, None]).ravel(), np.outer(half, w).ravel()
 
 
 # ------------------------------------------------------------------------------ erfcx
+
+
+def erfcx_asymptotic(z: float, terms: int = 9) -> float:
+    """erfcx(z) = sum_k (-1)^k (2k-1)!!/(2 z^2)^k / (z sqrt(pi)); for z >= 20 nine terms leave
+    ~1e-20 (the first omitted term)."""
+    q = -0.5 / z / z
+    return math.fsum(math.prod(range(1, 2 * k, 2)) * q**k
+                     for k in range(terms)) / (z * math.sqrt(math.pi))
 
 
 def test_erfcx_matches_direct_product() -> None:
@@ -68,12 +78,9 @@ def test_erfcx_matches_direct_product() -> None:
     neg = -np.linspace(0.0, 5.0, 501)
     direct = np.array([math.exp(v * v) * math.erfc(v) for v in neg])
     assert np.max(np.abs(erfcx(neg) / direct - 1.0)) < 1e-13
-    # large x: erfcx(x) = sum_k (-1)^k (2k-1)!!/(2x^2)^k /(x sqrt(pi)), no overflow; seven
-    # terms leave < 1e-17 at x = 30
+    # large x: the asymptotic series (relative 1e-15), no overflow
     for v in (30.0, 1e3, 1e8, 1e200):
-        terms = [math.prod(range(1, 2 * k, 2)) * (-0.5 / v**2) ** k for k in range(7)]
-        series = math.fsum(terms) / (v * math.sqrt(math.pi))
-        assert abs(float(erfcx(v)) / series - 1.0) < 1e-15
+        assert abs(float(erfcx(v)) / erfcx_asymptotic(v) - 1.0) < 1e-15
     assert float(erfcx(np.inf)) == 0.0 and float(erfcx(0.0)) == 1.0
     assert isinstance(erfcx(1.0), float) and erfcx(np.ones((2, 3))).shape == (2, 3)
 
@@ -124,8 +131,7 @@ def test_stefan_two_phase_lambda_solves_equation(st_l: float, st_s: float, nu: f
     if z < 20.0:         # direct evaluation, independent of erfcx
         solid = st_s / (nu * math.exp(z * z) * math.erfc(z))
     else:                # exp(z^2) erfc(z) would overflow or underflow: asymptotic series
-        solid = st_s / (nu * (1 - 0.5 / z**2 + 0.75 / z**4 - 1.875 / z**6)
-                        / (z * math.sqrt(math.pi)))
+        solid = st_s / (nu * erfcx_asymptotic(z))
     residual = liquid - solid - lam * math.sqrt(math.pi)
     scale = liquid + solid + lam * math.sqrt(math.pi)
     assert abs(residual) < 1e-12 * scale
@@ -199,12 +205,14 @@ def test_stefan_two_phase_profile(nu_case: str) -> None:
     assert abs(temp(s) - T_MELT) < 1e-12
     far = s + 12.0 * math.sqrt(a_s * t)
     assert abs(temp(far) - t_inf) < 1e-12 and temp(1e3 * far) == t_inf   # far field
-    # heat equation in each phase (relative to |T_t|; FD error ~1e-9)
+    # heat equation in each phase (relative to |T_t|; FD error ~1e-9); the solid's profile
+    # varies on L_s = diff_s/(1 + nu lambda) and t/(1 + nu lambda)^2 (exp(-z^2), z ~ nu lambda)
     diff_s = math.sqrt(a_s * t)
-    for x, alpha, dx in ((0.3 * s, a_l, 1e-2 * s), (0.7 * s, a_l, 1e-2 * s),
-                         (s + 0.5 * diff_s, a_s, 1e-2 * diff_s), (s + 2 * diff_s, a_s,
-                                                                  1e-2 * diff_s)):
-        rate = d1(lambda time: temp(x, time), t, 1e-3 * t)
+    l_s, dt = diff_s / (1.0 + nu * lam), 1e-3 * t / (1.0 + nu * lam) ** 2
+    for x, alpha, dx, step in ((0.3 * s, a_l, 1e-2 * s, 1e-3 * t),
+                               (0.7 * s, a_l, 1e-2 * s, 1e-3 * t),
+                               (s + l_s, a_s, 1e-2 * l_s, dt), (s + 3 * l_s, a_s, 1e-2 * l_s, dt)):
+        rate = d1(lambda time: temp(x, time), t, step)
         assert abs(rate - alpha * d2(temp, x, dx)) < 1e-6 * abs(rate)
     # Stefan condition rho L ds/dt = -k_l T_x(s-) + k_s T_x(s+) (relative 1e-6)
     speed = d1(lambda time: float(stefan_two_phase_front(time, a_l, lam)), t, 1e-3 * t)
@@ -237,13 +245,15 @@ def test_couette_startup(method: str) -> None:
         t = tau * h * h / nu
         # walls: u(0) = 0, u(h) = U (absolute 1e-12 U)
         assert abs(u(0.0, t)) < 1e-12 * u_wall and abs(u(h, t) - u_wall) < 1e-12 * u_wall
-        # u_t = nu u_yy at interior points, relative to max |u_t| (FD error < 1e-8)
+        # u_t = nu u_yy at interior points, relative to max |u_t| (FD error < 1e-8); steps
+        # 1/100 of the diffusion length
+        dy = 1e-2 * min(h, math.sqrt(nu * t))
         rates = [d1(lambda time: float(u(yy, time)), t, 1e-3 * t) for yy in (0.3 * h, 0.8 * h)]
         ref = max(abs(r) for r in rates) + 1e-300
         for yy, rate in zip((0.3 * h, 0.8 * h), rates):
-            visc = nu * d2(lambda s: float(u(s, t)), yy, 1e-2 * h)
+            visc = nu * d2(lambda s: float(u(s, t)), yy, dy)
             assert abs(rate - visc) < 1e-6 * ref
-        assert np.all(np.diff(u(y, t)) >= 0.0)
+        assert np.all(np.diff(u(y, t)) >= -1e-12 * u_wall)         # monotone (to 1e-12 U)
 
 
 def test_couette_fourier_and_images_agree() -> None:
@@ -252,6 +262,9 @@ def test_couette_fourier_and_images_agree() -> None:
         a = couette_startup_velocity(y, tau, 1.0, 1.0, 1.0, method="fourier")
         b = couette_startup_velocity(y, tau, 1.0, 1.0, 1.0, method="images")
         assert np.max(np.abs(a - b)) < 1e-11                # absolute, U = 1
+    # the Fourier series alone reproduces the initial state u = 0 away from the moving plate
+    early = couette_startup_velocity(y[y <= 0.8], 1e-4, 1.0, 1.0, 1.0, method="fourier")
+    assert np.max(np.abs(early)) < 1e-11
     # early times: the first image is Stokes' first problem, erfc((h - y)/(2 sqrt(nu t)))
     t = 1e-4
     stokes = np.array([math.erfc((1.0 - v) / (2 * math.sqrt(t))) for v in y])
@@ -277,13 +290,14 @@ def test_poiseuille_startup(method: str) -> None:
         t = tau * h * h / nu
         assert abs(u(0.0, t)) < 1e-12 * u_max and abs(u(h, t)) < 1e-12 * u_max
         # u_t = F + nu u_yy, relative to F (FD error < 1e-8)
+        dy = 1e-2 * min(h, math.sqrt(nu * t))
         for yy in (0.1 * h, 0.5 * h, 0.75 * h):
             rate = d1(lambda time: float(u(yy, time)), t, 1e-3 * t)
-            visc = nu * d2(lambda s: float(u(s, t)), yy, 1e-2 * h)
+            visc = nu * d2(lambda s: float(u(s, t)), yy, dy)
             assert abs(rate - force - visc) < 1e-6 * force
         prof = u(y, t)
         assert np.max(np.abs(prof - prof[::-1])) < 1e-12 * u_max      # symmetric
-        assert np.all(prof <= force * t * (1 + 1e-12))                 # below the bulk F t
+        assert np.all(prof <= force * t + 1e-12 * u_max)             # below the bulk F t
 
 
 def test_poiseuille_fourier_and_images_agree() -> None:
@@ -292,6 +306,10 @@ def test_poiseuille_fourier_and_images_agree() -> None:
         a = poiseuille_startup_velocity(y, tau, 8.0, 1.0, 1.0, method="fourier")
         b = poiseuille_startup_velocity(y, tau, 8.0, 1.0, 1.0, method="images")
         assert np.max(np.abs(a - b)) < 1e-11                # absolute, u_max = 1
+    # the Fourier series alone reproduces u = F t -> 0 away from the walls at early times
+    early = poiseuille_startup_velocity(y[(y >= 0.2) & (y <= 0.8)], 1e-4, 8.0, 1.0, 1.0,
+                                        method="fourier")
+    assert np.max(np.abs(early - 8e-4)) < 1e-11
     # early times: bulk F t away from the walls
     t = 1e-5
     assert abs(float(poiseuille_startup_velocity(0.5, t, 8.0, 1.0, 1.0)) - 8.0 * t) < 1e-15
@@ -360,9 +378,9 @@ def test_two_layer_single_fluid_limit() -> None:
 
 def test_two_layer_initial_condition_in_l2() -> None:
     u0, H = 1.0, SLIDES.H
-    y1, w1 = gauss(0.0, H, 3000)
-    y2, w2 = gauss(H, 2 * H, 3000)
-    y_uniform = np.linspace(0.0, 2 * H, 20001)
+    y1, w1 = gauss(0.0, H, 40, panels=50)          # exact for the modes' trig polynomials
+    y2, w2 = gauss(H, 2 * H, 40, panels=50)
+    y_uniform = np.linspace(0.0, 2 * H, 8001)
     mass = SLIDES.rho1 * H + SLIDES.rho2 * H             # int rho u0^2 / u0^2
     errors = []
     for n in (25, 100, 400):
@@ -373,46 +391,54 @@ def test_two_layer_initial_condition_in_l2() -> None:
         c, norm = two_layer_shear_coefficients(two_layer_shear_eigenvalues(n), u0)
         assert abs(err2 / (mass * u0**2 - np.sum(c * c * norm)) - 1.0) < 1e-8
         rel = math.sqrt(err2 / (mass * u0**2))
-        # truncation: the rho-weighted relative L2 error is ~0.45/sqrt(n) (Gibbs at y = 0,
-        # coefficients ~ 1/n); bound 1/sqrt(n)
-        assert rel < 1.0 / math.sqrt(n)
+        # truncation: coefficients ~ 1/n (the jump to u = 0 at y = 0, Gibbs there), so the
+        # rho-weighted relative L2 error is ~0.38/sqrt(n) (0.0756, 0.0378, 0.0189 measured);
+        # bound 0.5/sqrt(n)
+        assert rel < 0.5 / math.sqrt(n)
         errors.append(rel)
-        # the slides' unweighted relative L2 error on a uniform grid, same bound
+        # the slides' unweighted relative L2 error on a uniform grid, same bound (0.0735,
+        # 0.0374, 0.0200 measured)
         s = two_layer_shear_velocity(y_uniform, 0.0, u0, n_terms=n)
-        assert relative_l2_error(s, np.full_like(s, u0)) < 1.0 / math.sqrt(n)
+        assert relative_l2_error(s, np.full_like(s, u0)) < 0.5 / math.sqrt(n)
     assert errors[0] > errors[1] > errors[2]
     # without n_terms, t = 0 is the exact initial state
     assert np.all(two_layer_shear_velocity(y_uniform[1:], 0.0, 2.5) == 2.5)
     assert two_layer_shear_velocity(0.0, 0.0, 2.5) == 0.0
 
 
-@pytest.mark.parametrize("t", [1e-3, 0.02, 0.3])
+@pytest.mark.parametrize("t", [1e-3, 0.05, 0.3, 1.0])
 def test_two_layer_conditions_and_pde(t: float) -> None:
     u0, H = 2.0, SLIDES.H
     mu1, mu2 = SLIDES.rho1 * SLIDES.nu1, SLIDES.rho2 * SLIDES.nu2
 
-    def u(y: float, time: float = t) -> float:
-        return float(two_layer_shear_velocity(y, time, u0))
+    def u(y: float, time: float = t) -> float:       # 1e-14: FD divides errors by dy^2
+        return float(two_layer_shear_velocity(y, time, u0, tol=1e-14))
 
     def grad(y: float) -> float:
         return float(two_layer_shear_gradient(y, t, u0))
 
     above = float(np.nextafter(H, 2 * H))
     assert u(0.0) == 0.0 and abs(grad(2 * H)) < 1e-12 * u0 / H       # walls
-    # continuity at y = H: u (absolute 1e-12 u0) and mu u_y (relative 1e-10)
+    # continuity at y = H: u (absolute 1e-12 u0) and mu u_y (1e-10 of the largest stress,
+    # the one at the wall: at t = 1e-3 the interface has hardly felt the start)
     assert abs(u(H) - u(above)) < 1e-12 * u0
     stress_below, stress_above = mu1 * grad(H), mu2 * grad(above)
-    assert abs(stress_below - stress_above) < 1e-10 * abs(stress_below)
+    stress_max = mu1 * abs(grad(0.0))
+    assert abs(stress_below - stress_above) < 1e-10 * stress_max
+    assert abs(stress_below) > 1e-3 * stress_max or t < 0.01
     # the gradient is the derivative of the velocity (relative 1e-7)
     for y in (0.3 * H, 1.6 * H):
         assert abs(d1(u, y, 1e-3 * H) - grad(y)) < 1e-7 * abs(grad(y)) + 1e-12
-    # u_t = nu_i u_yy in each layer, relative to max |u_t| (FD error ~1e-8)
-    points = [(0.2 * H, SLIDES.nu1), (0.7 * H, SLIDES.nu1), (1.3 * H, SLIDES.nu2),
-              (1.9 * H, SLIDES.nu2)]
-    dy = 0.01 * H * min(1.0, math.sqrt(t))
+    # u_t = nu_i u_yy in each layer, relative to max |u_t| (FD error ~1e-8; steps 1/50 of
+    # the diffusion length l = sqrt(nu t); at early times layer 1's points within 2.5 l of the
+    # wall, where u is not flat)
+    l1 = math.sqrt(SLIDES.nu1 * t)
+    points = [(min(0.2 * H, l1), SLIDES.nu1), (min(0.7 * H, 2.5 * l1), SLIDES.nu1),
+              (1.3 * H, SLIDES.nu2), (1.9 * H, SLIDES.nu2)]
     rates = [d1(lambda time: u(y, time), t, 1e-3 * t) for y, _ in points]
     ref = max(abs(r) for r in rates)
     for (y, nu), rate in zip(points, rates):
+        dy = 0.02 * min(H, math.sqrt(nu * t))
         assert abs(rate - nu * d2(u, y, dy)) < 1e-6 * ref
     # the tolerance-driven truncation agrees with a long fixed series (absolute 1e-11 u0)
     y = np.linspace(0.0, 2 * H, 201)

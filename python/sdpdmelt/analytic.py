@@ -283,6 +283,12 @@ def stefan_two_phase_temperature(x: ArrayLike, t: ArrayLike, T_w: float, T_m: fl
 _IMAGES_BELOW = 0.05    # nu t / h^2 below which the image (erfc) series replaces Fourier's
 
 
+def _sum_modes(modes: np.ndarray, coef: np.ndarray) -> np.ndarray:
+    """sum_n modes[..., n] coef[n]; einsum's own loop rather than a threaded BLAS gemv, which
+    crawls when the cores are busy with a simulation."""
+    return np.einsum("...n,n->...", modes, coef)
+
+
 def _startup_method(method: str, tau: float) -> str:
     if method not in ("auto", "fourier", "images"):
         raise ValueError(f"method must be 'auto', 'fourier' or 'images', got {method!r}")
@@ -291,13 +297,13 @@ def _startup_method(method: str, tau: float) -> str:
     return method
 
 
-def _fourier_terms(tail: Callable[[int], float], tol: float, max_terms: int) -> int:
+def _terms_needed(tail: Callable[[int], float], tol: float, max_terms: int) -> int:
     """Smallest n (1, 2, 3, ...) with tail(n) <= tol, tail(n) bounding the omitted terms."""
     n = 1
     while tail(n) > tol:
         n += 1
         if n > max_terms:
-            raise ValueError(f"more than {max_terms} terms needed; use method='images'")
+            raise ValueError(f"more than {max_terms} terms needed")
     return n
 
 
@@ -321,7 +327,7 @@ def couette_startup_velocity(y: ArrayLike, t: float, U: float, h: float, nu: flo
     tau = nu * t / (h * h)
     if _startup_method(method, tau) == "images":
         root = 2.0 * sqrt(nu * t)
-        n_img = _fourier_terms(lambda k: 4.0 * erfc(k / sqrt(tau)), tol, 10**6)
+        n_img = _terms_needed(lambda k: 4.0 * erfc(k / sqrt(tau)), tol, 10**6)
         u = np.zeros_like(y)
         for k in range(n_img):
             u += _erfc(((2 * k + 1) * h - y) / root) - _erfc(((2 * k + 1) * h + y) / root)
@@ -331,9 +337,9 @@ def couette_startup_velocity(y: ArrayLike, t: float, U: float, h: float, nu: flo
     def tail(n: int) -> float:    # (2/pi) sum_{m>n} exp(-a m^2)/m, geometric bound
         return 2.0 / pi * exp(-a * (n + 1) ** 2) / ((n + 1) * (1.0 - exp(-a * (2 * n + 3))))
 
-    n = np.arange(1, _fourier_terms(tail, tol, 10**6) + 1)
+    n = np.arange(1, _terms_needed(tail, tol, 10**6) + 1)
     sign = np.where(n % 2 == 1, 1.0, -1.0)
-    modes = np.sin(np.multiply.outer(y, n) * (pi / h)) @ (sign / n * np.exp(-a * n * n))
+    modes = _sum_modes(np.sin(np.multiply.outer(y, n) * (pi / h)), sign / n * np.exp(-a * n * n))
     return (U * y / h - 2.0 * U / pi * modes)[()]
 
 
@@ -366,7 +372,7 @@ def poiseuille_startup_velocity(y: ArrayLike, t: float, F: float, h: float, nu: 
     if _startup_method(method, tau) == "images":
         root = 2.0 * sqrt(nu * t)
         # pair k <= 2 t erfc(k h/(2 sqrt(nu t))); relative to u_max: 16 tau erfc(k/(2 sqrt tau))
-        n_img = _fourier_terms(lambda k: 32.0 * tau * erfc(k / (2.0 * sqrt(tau))), tol, 10**6)
+        n_img = _terms_needed(lambda k: 32.0 * tau * erfc(k / (2.0 * sqrt(tau))), tol, 10**6)
         w = np.zeros_like(y)
         for k in range(n_img):
             pair = _i2erfc_times_4((k * h + y) / root) + _i2erfc_times_4(((k + 1) * h - y) / root)
@@ -378,9 +384,10 @@ def poiseuille_startup_velocity(y: ArrayLike, t: float, F: float, h: float, nu: 
         m = n + 1 if n % 2 == 0 else n + 2
         return 32.0 / pi**3 * exp(-a * m * m) / (m**3 * (1.0 - exp(-4.0 * a * (m + 1))))
 
-    n = np.arange(1, _fourier_terms(tail, tol, 10**6) + 1, 2)
+    n = np.arange(1, _terms_needed(tail, tol, 10**6) + 1, 2)
     amp = 4.0 * F * h * h / (nu * pi**3 * n**3) * np.exp(-a * n * n)
-    return (F * y * (h - y) / (2.0 * nu) - np.sin(np.multiply.outer(y, n) * (pi / h)) @ amp)[()]
+    modes = _sum_modes(np.sin(np.multiply.outer(y, n) * (pi / h)), amp)
+    return (F * y * (h - y) / (2.0 * nu) - modes)[()]
 
 
 # --------------------------------------------------------------------------------------------
@@ -484,16 +491,19 @@ def two_layer_shear_eigenfunctions(y: ArrayLike, lam: ArrayLike,
     shape y.shape + lam.shape: sin(lambda y/sqrt(nu1)) for y <= H (at y = H: layer 1),
     A cos(lambda (2H - y)/sqrt(nu2)) for y > H. Orthogonal with weight rho."""
     y, lam = np.asarray(y, dtype=float), np.asarray(lam, dtype=float)
-    yy, ll = np.multiply.outer(y, np.ones_like(lam)), np.multiply.outer(np.ones_like(y), lam)
-    amp = _two_layer_amplitude(ll, layers)
-    k1, k2 = ll / sqrt(layers.nu1), ll / sqrt(layers.nu2)
+    k1, k2 = lam / sqrt(layers.nu1), lam / sqrt(layers.nu2)
+    amp = _two_layer_amplitude(lam, layers)
+    out = np.empty(y.shape + lam.shape)
+    lower = y <= layers.H
+    arg1 = np.multiply.outer(y[lower], k1)
+    arg2 = np.multiply.outer(2.0 * layers.H - y[~lower], k2)
     if derivative:
-        lower = k1 * np.cos(k1 * yy)
-        upper = amp * k2 * np.sin(k2 * (2.0 * layers.H - yy))
+        out[lower] = k1 * np.cos(arg1)
+        out[~lower] = amp * k2 * np.sin(arg2)
     else:
-        lower = np.sin(k1 * yy)
-        upper = amp * np.cos(k2 * (2.0 * layers.H - yy))
-    return np.where(yy <= layers.H, lower, upper)
+        out[lower] = np.sin(arg1)
+        out[~lower] = amp * np.cos(arg2)
+    return out
 
 
 def two_layer_shear_coefficients(lam: ArrayLike, u0: float = 1.0,
@@ -549,7 +559,8 @@ def _two_layer_series(y: ArrayLike, t: float, u0: float, layers: ShearLayers, to
     out = np.zeros(y.shape)
     for start in range(0, n_terms, 512):        # bounded memory: y.size x 512 at a time
         part = slice(start, start + 512)
-        out += two_layer_shear_eigenfunctions(y, lam[part], layers, derivative) @ coef[part]
+        out += _sum_modes(two_layer_shear_eigenfunctions(y, lam[part], layers, derivative),
+                          coef[part])
     return out[()]
 
 
