@@ -213,9 +213,13 @@ bool FixSDPDMeltNVE::restore_kick_state()
   for (int i = 0; i < atom->nlocal && ok; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double *k = kick_state[i];
+    if (k[0] != step) {    // nothing saved for this step (the other slots are not valid)
+      ok = 0;
+      break;
+    }
     double dx[3] = {x[i][0] - k[8], x[i][1] - k[9], x[i][2] - k[10]};
     domain->minimum_image(dx);
-    ok = k[0] == step && std::fabs(dx[0]) <= tol && std::fabs(dx[1]) <= tol &&
+    ok = std::fabs(dx[0]) <= tol && std::fabs(dx[1]) <= tol &&
         std::fabs(dx[2]) <= tol && v[i][0] == k[11] && v[i][1] == k[12] && v[i][2] == k[13] &&
         S[i] == k[1];
     count++;
@@ -242,7 +246,8 @@ bool FixSDPDMeltNVE::restore_kick_state()
 void FixSDPDMeltNVE::grow_arrays(int nmax)
 {
   memory->grow(kick_state, nmax, NKICK, "sdpd/melt/nve:kick_state");
-  for (int i = nmax_kick; i < nmax; i++) kick_state[i][0] = -1.0;    // no saved step
+  for (int i = nmax_kick; i < nmax; i++)    // no saved step
+    for (int k = 0; k < NKICK; k++) kick_state[i][k] = k == 0 ? -1.0 : 0.0;
   nmax_kick = nmax;
 }
 

@@ -4,8 +4,12 @@ __version__ = "0.1.0"
 from .errors import LammpsError, SdpdMeltError
 from .logfile import find_errors, read_dump, read_thermo
 from .runner import RunResult, run
+from .sweep import SweepResult, load_config
+# ``sdpdmelt.sweep`` is the function (it shadows the module of the same name as an attribute
+# of the package; ``from sdpdmelt.sweep import ...`` still imports from the module)
+from .sweep import sweep
 
 __all__ = [
-    "LammpsError", "SdpdMeltError", "RunResult", "run",
+    "LammpsError", "SdpdMeltError", "RunResult", "run", "sweep", "SweepResult", "load_config",
     "read_thermo", "read_dump", "find_errors", "__version__",
 ]

@@ -4,9 +4,11 @@ from __future__ import annotations
 import argparse
 import subprocess
 import sys
-from collections.abc import Callable, Sequence
+import warnings
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from . import __version__
 from .errors import LammpsError, SdpdMeltError
@@ -28,6 +30,18 @@ class _Parser(argparse.ArgumentParser):
 
 def _fail(message: str) -> None:
     print(f"{PROG}: error: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+@contextmanager
+def _one_line_warnings() -> Iterator[None]:
+    """Print Python warnings as one ``sdpdmelt: warning: ...`` line each."""
+    def show(message: Any, category: Any, filename: str, lineno: int, file: Any = None,
+             line: Any = None) -> None:
+        print(f"{PROG}: warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+    with warnings.catch_warnings():
+        warnings.showwarning = show
+        yield
 
 
 # --------------------------------------------------------------------------- run
@@ -101,30 +115,155 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 def _add_plot(p: argparse.ArgumentParser) -> None:
     p.add_argument("dir", type=Path, metavar="DIR",
-                   help="ice-block run folder (scene.json, LAMMPS log, dump)")
+                   help="a sweep folder (sweep.json: sweep plots), an ice-block run folder "
+                        "(scene.json: the scene figures and summary) or another run folder "
+                        "(its thermo output)")
     p.add_argument("--out", type=Path, default=None, metavar="OUTDIR",
-                   help="where to write the figures and summary (default: DIR)")
+                   help="where to write the figures (default: DIR, or DIR/plots for a sweep)")
+    p.add_argument("--x", action="append", default=[], metavar="PARAM",
+                   help="sweep: the parameter on the x axis (repeatable; default: each)")
+    p.add_argument("--quantity", action="append", default=[], metavar="NAME",
+                   help="sweep: a quantity to plot (repeatable; default: all numeric ones)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _cmd_plot(args: argparse.Namespace) -> int:
-    from .iceblock import format_summary, plot_run
+    from .iceblock import SCENE_FILE, format_summary, plot_run
+    from .sweep import SWEEP_FILE
 
-    info, paths = plot_run(args.dir, args.out, progress=False if args.no_progress else None)
-    print(format_summary(info))
+    if (args.dir / SWEEP_FILE).is_file():
+        from .sweepplot import plot_sweep
+
+        paths = plot_sweep(args.dir, args.out, x=args.x or None,
+                           quantities=args.quantity or None)
+    elif args.dir.is_dir() and not (args.dir / SCENE_FILE).is_file() and _has_log(args.dir):
+        from .sweepplot import plot_run_thermo
+
+        paths = [plot_run_thermo(args.dir, args.out)]
+    else:
+        if args.x or args.quantity:
+            raise UsageError("--x and --quantity are for sweep folders (with sweep.json)")
+        info, paths = plot_run(args.dir, args.out, progress=False if args.no_progress else None)
+        print(format_summary(info))
     for path in paths:
         print(f"wrote {path}")
     return 0
 
 
+def _has_log(run_dir: Path) -> bool:
+    from .sweepplot import find_log
+
+    return find_log(run_dir) is not None
+
+
+# --------------------------------------------------------------------------- sweep
+
+def _add_sweep(p: argparse.ArgumentParser) -> None:
+    p.add_argument("config", type=Path, metavar="CONFIG", help="sweep config (TOML)")
+    p.add_argument("--out", type=Path, default=None, metavar="DIR",
+                   help="the sweep folder (default: [sweep] output of the config)")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="local mode: runs at once (default: [sweep] workers, else cores // ranks)")
+    p.add_argument("--partitions", type=int, default=None, metavar="M",
+                   help="run as one mpirun job of M LAMMPS partitions (-partition MxRANKS)")
+    p.add_argument("--print-command", action="store_true",
+                   help="with --partitions: prepare the folder, print the mpirun command for a "
+                        "cluster job script and exit (then: --collect)")
+    p.add_argument("--collect", action="store_true",
+                   help="record the runs a partition job finished; runs nothing")
+    p.add_argument("--retry-failed", action="store_true", help="rerun the failed runs too")
+    p.add_argument("--oversubscribe", action="store_true",
+                   help="allow more MPI ranks at once than cores")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import collect, format_command, load_config, partition_command
+    from .sweep import sweep as run_sweep
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be >= 1, got {args.workers}")
+    if args.partitions is not None and args.partitions < 1:
+        raise UsageError(f"--partitions must be >= 1, got {args.partitions}")
+    if args.print_command and args.partitions is None:
+        raise UsageError("--print-command needs --partitions M")
+    if args.collect and (args.partitions is not None or args.workers is not None):
+        raise UsageError("--collect runs nothing: it takes no --partitions or --workers")
+    with _one_line_warnings():
+        cfg = load_config(args.config, output=args.out.resolve() if args.out else None)
+        if args.print_command:
+            argv = partition_command(cfg, args.partitions, retry_failed=args.retry_failed)
+            if not argv:
+                print(f"{PROG}: nothing to run: every run is done", file=sys.stderr)
+                return 0
+            print(format_command(argv))
+            print(f"{PROG}: after the job: {PROG} sweep {args.config} --collect"
+                  + (f" --out {args.out}" if args.out else ""), file=sys.stderr)
+            return 0
+        if args.collect:
+            result = collect(cfg)
+        else:
+            result = run_sweep(cfg, workers=args.workers, partitions=args.partitions,
+                               retry_failed=args.retry_failed,
+                               oversubscribe=True if args.oversubscribe else None,
+                               progress=False if args.no_progress else None)
+    by_name = {r["run"]: r for r in result.results}
+    for name in result.failed:
+        print(f"  failed {name}: {by_name[name].get('error')}")
+    print(result.summary())
+    return 0 if not (result.failed or result.pending) else 1
+
+
 # --------------------------------------------------------------------------- dispatch
 
 #: subcommand -> (help, add-arguments function, handler)
+def _add_validate(p: argparse.ArgumentParser) -> None:
+    from .cases import CASE_MODULES
+    p.add_argument("--quick", action="store_true",
+                   help="coarse levels, a few minutes on 2 cores (the test suite runs this)")
+    p.add_argument("--out", type=Path, default=Path("out/validation"), metavar="DIR",
+                   help="output folder for report.md, report.json and the plots "
+                        "(default: out/validation)")
+    p.add_argument("--case", action="append", default=None, metavar="NAME",
+                   help=f"run only this case (repeatable; known: {', '.join(CASE_MODULES)})")
+    p.add_argument("--np", type=int, default=1, metavar="N", help="MPI ranks per run (default 1)")
+    p.add_argument("--no-anchors", action="store_true",
+                   help="skip the side-by-side runs of LAMMPS's RHEO and SPH packages")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from .validation import validate
+
+    if args.np < 1:
+        raise UsageError(f"--np must be >= 1, got {args.np}")
+    check_built()
+    report = validate(args.out, quick=args.quick, names=args.case, np=args.np,
+                      progress=not args.no_progress, anchors=not args.no_anchors)
+    for case in report["cases"]:
+        for runner, info in case["runners"].items():
+            fin = "n/a" if info["finest_error"] is None else f"{info['finest_error']:.3g}"
+            order = "n/a" if info["order"] is None else f"{info['order']:.2f}"
+            target = ""
+            if "meets_target" in info:
+                target = f", target {case['target']:g} {'met' if info['meets_target'] else 'NOT met'}"
+            failed = f", {info['failed']} failed" if info["failed"] else ""
+            print(f"{case['name']:12s} {runner:10s} finest error {fin}, order {order}{target}{failed}")
+    out = Path(args.out).resolve()
+    print(f"{PROG}: report: {out / 'report.md'} (and report.json, *_error_vs_*.png)")
+    return 0
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None],
                           Callable[[argparse.Namespace], int]]] = {
     "run": ("run a LAMMPS deck with the plugin", _add_run, _cmd_run),
     "info": ("show paths, LAMMPS version and build status", _add_info, _cmd_info),
-    "plot": ("figures and summary of an ice-block run folder", _add_plot, _cmd_plot),
+    "plot": ("figures of a run folder (ice-block scene, thermo) or of a sweep folder",
+             _add_plot, _cmd_plot),
+    "sweep": ("run a parameter sweep (TOML config), locally or as one partition job",
+              _add_sweep, _cmd_sweep),
+    "validate": ("error against resolution and run time on problems with analytic solutions",
+                 _add_validate, _cmd_validate),
 }
 
 
