@@ -15,7 +15,7 @@ CASES = ["stefan1", "stefan2", "contact", "equilibrium"]
 @pytest.fixture(scope="module")
 def report(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, Path]:
     out = tmp_path_factory.mktemp("validate")
-    return validate(out, quick=True, names=CASES, np=1, progress=False, anchors=False), out
+    return validate(out, quick=True, names=CASES, np=1, progress=False, anchors=True), out
 
 
 def _runner(rep: dict, name: str) -> dict:
@@ -54,6 +54,19 @@ def test_stefan_one_phase_front(report: tuple[dict, Path]) -> None:
     assert info["meets_target"]
 
 
+def test_stefan_one_phase_against_rheo(report: tuple[dict, Path]) -> None:
+    # LAMMPS's RHEO package at the same dx: measured 10.8, 7.6, 5.4, 3.8 % (first order; its
+    # wall is a heat-reservoir layer of particles).  At equal error sdpd/melt needs far less
+    # run time: our coarsest level (2.2 % in 0.55 s) beats RHEO's finest (3.8 % in 1.8 s).
+    rows = report[0]["results"]
+    ours = [r for r in rows if r["case"] == "stefan1" and r["runner"] == "sdpd/melt"]
+    rheo = [r for r in rows if r["case"] == "stefan1" and r["runner"] == "rheo"]
+    assert len(rheo) == len(ours) == 4 and all(r["status"] == "ok" for r in rheo)
+    assert ours[0]["error"] < rheo[-1]["error"], (ours[0]["error"], rheo[-1]["error"])
+    assert ours[0]["wall_time"] < rheo[-1]["wall_time"], (ours[0]["wall_time"],
+                                                           rheo[-1]["wall_time"])
+
+
 def test_stefan_two_phase_front_converges(report: tuple[dict, Path]) -> None:
     # coarse quick levels: measured 58, 39, 27, 18 % (order 1.1); the full levels reach 3.8 %
     # at dx = 0.125 mm.  Bound: decreasing at order > 0.8.
@@ -67,6 +80,11 @@ def test_contact_temperature(report: tuple[dict, Path]) -> None:
     # measured 2.8, 0.10, 0.07, 0.05 % of the step; bound 0.5 % at the finest quick level
     info = _runner(report[0], "contact")
     assert info["finest_error"] < 0.005, info
+    # the SPH package (sph/heatconduction, a finer water lattice so that both materials have one
+    # heat capacity per particle): measured 0.80, 0.24, 0.10, 0.067 %; both level off at the
+    # 80 mm slab's own ~0.06 % (two interfaces, not two half-spaces)
+    sph = next(c for c in report[0]["cases"] if c["name"] == "contact")["runners"]["sph"]
+    assert sph["finest_error"] < 0.005 and sph["decreasing"], sph
 
 
 def test_equilibrium_kinetic_temperature(report: tuple[dict, Path]) -> None:

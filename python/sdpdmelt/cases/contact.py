@@ -49,10 +49,9 @@ def run_level(level: dict, workdir: Path, nproc: int) -> dict:
 
 
 try:    # the SPH package's sph/heatconduction on the same problem
-    from .anchor_sph import levels as _sph_levels
     from .anchor_sph import run_sph_contact as _run_sph
     ANCHORS = {"sph": _run_sph}
-    ANCHOR_LEVELS = {"sph": _sph_levels}
+    ANCHOR_LEVELS = {"sph": levels}    # the same dx and time (SPH picks its own dt)
 except ImportError:    # pragma: no cover
     ANCHORS = {}
     ANCHOR_LEVELS = {}

@@ -36,7 +36,7 @@ def levels(quick: bool) -> list[dict]:
     else:
         dxs, t_end, ly = (5e-4, 2.5e-4, 1.25e-4, 6.25e-5), 100.0, 10e-3
     return [{"label": f"dx{dx * 1e6:.0f}um", "dx": dx, "t_end": t_end, "ly": ly,
-             "dt": 0.05 * dx * dx / ALPHA_MAX} for dx in dxs]
+             "dt": 0.15 * dx * dx / ALPHA_MAX} for dx in dxs]    # 2/3 of the thermal limit
 
 
 def exact_front(t: float) -> float:
@@ -69,10 +69,9 @@ def run_level(level: dict, workdir: Path, nproc: int) -> dict:
 
 
 try:    # LAMMPS's RHEO package on the same problem (examples/validation/rheo_stefan.lmp)
-    from .anchor_rheo import levels as _rheo_levels
     from .anchor_rheo import run_rheo_stefan as _run_rheo
     ANCHORS = {"rheo": _run_rheo}
-    ANCHOR_LEVELS = {"rheo": _rheo_levels}
+    ANCHOR_LEVELS = {"rheo": levels}    # the same dx, t_end and ly (RHEO picks its own dt)
 except ImportError:    # pragma: no cover - the anchor is optional
     ANCHORS = {}
     ANCHOR_LEVELS = {}

@@ -30,7 +30,7 @@ def levels(quick: bool) -> list[dict]:
     else:
         dxs, t_end, ly = (5e-4, 3.54e-4, 2.5e-4, 1.77e-4, 1.25e-4), 50.0, 30e-3
     return [{"label": f"dx{dx * 1e6:.0f}um", "dx": dx, "t_end": t_end, "ly": ly,
-             "dt": 0.05 * dx * dx / SOLID.diffusivity} for dx in dxs]
+             "dt": 0.15 * dx * dx / SOLID.diffusivity} for dx in dxs]    # 2/3 of the limit
 
 
 def exact_front(t: float) -> float:
