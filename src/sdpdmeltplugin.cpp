@@ -7,6 +7,7 @@
 #include "version.h"
 
 #include "compute_sdpd_melt_atom.h"
+#include "compute_sdpd_melt_dt.h"
 #include "compute_sdpd_melt_energy.h"
 #include "fix_sdpd_melt_nve.h"
 #include "fix_sdpd_melt_phase.h"
@@ -32,6 +33,10 @@ Fix *fix_wall_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMel
 Compute *compute_atom_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeSDPDMeltAtom(lmp, narg, arg);
+}
+Compute *compute_dt_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeSDPDMeltDt(lmp, narg, arg);
 }
 Compute *compute_energy_creator(LAMMPS *lmp, int narg, char **arg)
 {
@@ -74,6 +79,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &compute_atom_creator, true);
   add(reg, lmp, handle, "compute", "sdpd/melt/energy", "SDPD total energy and entropy (sdpd-melt)",
       (void *) &compute_energy_creator, true);
+  add(reg, lmp, handle, "compute", "sdpd/melt/dt", "stable time-step limits (sdpd-melt)",
+      (void *) &compute_dt_creator, true);
   add(reg, lmp, handle, "command", "sdpd/melt/temperature",
       "set entropy from a temperature (sdpd-melt)", (void *) &temperature_creator, false);
 }
