@@ -161,6 +161,25 @@ void FixSDPDMeltNVE::end_of_step()
 void FixSDPDMeltNVE::setup(int /*vflag*/)
 {
   fresh_compute = !restore_kick_state();
+  check_time_step();
+}
+
+// The time step against the stable limits at set-up (physics.md section 5): a warning above a
+// limit, naming it and the suggested time step.  (Decks that stop all motion with a tiny sound
+// speed run stably above the sound limit, so there is no hard error yet.)
+void FixSDPDMeltNVE::check_time_step()
+{
+  static const char *const names[4] = {"sound", "viscous", "thermal", "force"};
+  double limits[5];
+  pair->time_step_limits(groupbit, limits);
+  const double dt = update->dt;
+  if (comm->me != 0) return;
+  for (int k = 0; k < 4; k++)
+    if (dt > limits[k])
+      error->warning(FLERR,
+                     "fix {}: timestep {} exceeds the {} limit {:.6g}; suggested timestep <= "
+                     "{:.6g} (see compute sdpd/melt/dt)",
+                     style, dt, names[k], limits[k], limits[4]);
 }
 
 /* ----------------------------------------------------------------------

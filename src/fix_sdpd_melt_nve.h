@@ -58,6 +58,7 @@ class FixSDPDMeltNVE : public Fix {
   void kick(double booking);
   void save_kick_state();
   bool restore_kick_state();
+  void check_time_step();
 };
 
 }    // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "sdpd_limits.h"
 #include "sdpd_pair_terms.h"
 #include "sdpd_random.h"
 
@@ -439,6 +440,41 @@ double *PairSDPDMelt::entropy()
       atom->dvname[entropy_index] == nullptr || strcmp(atom->dvname[entropy_index], ENTROPY_NAME) != 0)
     find_entropy();
   return atom->dvector[entropy_index];
+}
+
+void PairSDPDMelt::time_step_limits(int groupbit, double *limits) const
+{
+  // per atom the limits of its own material and kernel (h = half the support); the sound
+  // limit uses the largest speed of the group, the force limit the largest acceleration
+  const double *const *const v = atom->v;
+  const double *const *const f = atom->f;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  double extremes[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !has_material(type[i])) continue;
+    extremes[0] = MAX(extremes[0], std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]));
+    const double fa = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]);
+    extremes[1] = MAX(extremes[1], fa * force->ftm2v / particle_mass(i));
+  }
+  MPI_Allreduce(extremes, all, 2, MPI_DOUBLE, MPI_MAX, world);
+  double local[4] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, global[4];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !has_material(type[i])) continue;
+    const Material &m = mat[type[i]];
+    const double h = 0.5 * cut[type[i]][type[i]];
+    local[0] = MIN(local[0], sound_limit(h, m.c, all[0]));
+    local[1] = MIN(local[1], viscous_limit(h, m.eta, m.rho0));
+    local[2] = MIN(local[2], thermal_limit(h, m.rho0, m.cv, m.kappa));
+    local[3] = MIN(local[3], force_limit(h, all[1]));
+  }
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MIN, world);
+  limits[4] = HUGE_VAL;
+  for (int k = 0; k < 4; k++) {
+    limits[k] = global[k];
+    limits[4] = MIN(limits[4], global[k]);
+  }
 }
 
 int PairSDPDMelt::type_without_material(int groupbit) const

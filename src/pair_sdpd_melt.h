@@ -76,6 +76,9 @@ class PairSDPDMelt : public Pair {
   // The per-atom results belong to the current atoms (no atoms added or removed since).
   bool has_state() const { return state_valid && state_nlocal == atom->nlocal; }
   bool has_material(int type) const { return mat_set && mat_set[type]; }
+  // Collective: stable time-step limits of the group's atoms with a material (sdpd_limits.h):
+  // [0] sound, [1] viscous, [2] thermal, [3] force, [4] the smallest (HUGE_VAL: no limit).
+  void time_step_limits(int groupbit, double *limits) const;
   // Collective: the largest type without a material among the atoms of a group (0: none).
   int type_without_material(int groupbit) const;
   // Put back the heat rate and non-conservative force of owned atom i (exact continuation).

@@ -70,3 +70,19 @@ def test_bad_arguments() -> None:
             lmp.command("compute bad all sdpd/melt/dt 5")
     finally:
         lmp.close()
+
+
+def test_warning_above_a_limit(tmp_path) -> None:
+    # the viscous limit of type 2 is 0.125 h^2 rho0/eta = 5.1e-4 s: a 1e-3 s step warns, naming
+    # the limit and the suggested time step (the smallest limit)
+    log = tmp_path / "log.lammps"
+    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
+    try:
+        lmp.commands_string(DECK.replace("run 0", "timestep 1e-3\nrun 0"))
+        small = lmp.extract_compute("dt", 0, 0)
+    finally:
+        lmp.close()
+    text = log.read_text()
+    assert "timestep 0.001 exceeds the viscous limit" in text, text[-2000:]
+    assert f"suggested timestep <= {small:.6g}" in text
+    assert "exceeds the thermal limit" not in text    # 0.1 rho0 cv h^2/kappa = 0.2 s
