@@ -47,7 +47,6 @@ class FixSDPDMeltPhase : public Fix {
   {
     return body != BODY_FREE && (atom->mask[i] & groupbit) && atom->type[i] == solid_type;
   }
-  double specific_entropy_of_fusion() const { return s_fusion; }
   // (re)register the fusion with the pair (sdpd/melt/temperature calls it before it sets S)
   void register_fusion();
 

@@ -132,7 +132,6 @@ void FixSDPDMeltWall::init()
       error->one(FLERR, "fix {}: atom {} (type {}) cannot hold T_wall = {}: above the melting "
                  "temperature of a solid type", style, atom->tag[i], atom->type[i], T_wall);
   }
-  reset_dt();
 }
 
 void FixSDPDMeltWall::reset_dt()

@@ -141,9 +141,7 @@ struct ThermoState {
   double T, P;
 };
 
-// ---- separable -------------------------------------------------------------------------------
-inline double separable_temperature(double S, double C, double T0) { return T0 * std::exp(S / C); }
-
+// ---- mechanical parts ----------------------------------------------------------------------
 inline double linear_pressure(double V, double V0, double K, double P0)
 {
   return P0 - K * (V - V0) / V0;
@@ -153,11 +151,6 @@ inline double linear_mech_energy(double V, double V0, double K, double P0)
 {
   const double dV = V - V0;
   return -P0 * dV + 0.5 * K * dV * dV / V0;
-}
-
-inline double separable_thermal_energy(double S, double C, double T0)
-{
-  return C * T0 * std::expm1(S / C);
 }
 
 // ---- Tait ------------------------------------------------------------------------------------

@@ -22,7 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from ..analytic import poiseuille_startup_velocity
-from .couette import FULL_SPACINGS, QUICK_SPACINGS, run_channel
+from .couette import levels, run_channel    # the same resolution levels
+
+__all__ = ["levels", "run_level"]
 
 NAME = "poiseuille"
 TITLE = "Start-up Poiseuille flow between wall particles (2D, Wendland C2, support 3 dx)"
@@ -35,11 +37,6 @@ NU = 1.0e-6
 RHO = 1000.0
 FORCE = 8.0e-3
 SOUND = 0.05
-
-
-def levels(quick: bool) -> list[dict]:
-    """Lattice spacings M across the channel (M - 1 fluid rows), coarse to fine."""
-    return [{"label": f"M{m}", "M": m} for m in (QUICK_SPACINGS if quick else FULL_SPACINGS)]
 
 
 def _exact(y: np.ndarray, t: float, width: float, nu: float) -> np.ndarray:
