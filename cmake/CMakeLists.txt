@@ -26,15 +26,33 @@ find_package(OpenMP COMPONENTS CXX)
 get_filename_component(SDPD_SRC "${CMAKE_CURRENT_SOURCE_DIR}/../src" ABSOLUTE)
 get_filename_component(SDPD_TESTS "${CMAKE_CURRENT_SOURCE_DIR}/../tests/cpp" ABSOLUTE)
 file(GLOB SDPD_SOURCES CONFIGURE_DEPENDS "${SDPD_SRC}/*.cpp")
+# pair_style sdpd/melt/omp uses the OPENMP package's thread infrastructure (ThrOMP, FixOMP):
+# liblammps must then be built with PKG_OPENMP (our build is); switch it off for a LAMMPS
+# without that package, or the plugin would not load (undefined symbols).
+if(EXISTS "${LAMMPS_SOURCE_DIR}/src/OPENMP/thr_omp.h")
+  set(SDPD_OPENMP_DEFAULT ON)
+else()
+  set(SDPD_OPENMP_DEFAULT OFF)
+endif()
+option(SDPD_MELT_OPENMP "Build pair_style sdpd/melt/omp (needs LAMMPS with PKG_OPENMP)"
+       ${SDPD_OPENMP_DEFAULT})
+if(NOT SDPD_MELT_OPENMP)
+  list(FILTER SDPD_SOURCES EXCLUDE REGEX "_omp\\.cpp$")
+endif()
 
 add_library(sdpdmeltplugin MODULE ${SDPD_SOURCES})
 target_include_directories(sdpdmeltplugin PRIVATE "${SDPD_SRC}" "${LAMMPS_SOURCE_DIR}/src")
+if(SDPD_MELT_OPENMP)
+  target_include_directories(sdpdmeltplugin PRIVATE "${LAMMPS_SOURCE_DIR}/src/OPENMP")
+  target_compile_definitions(sdpdmeltplugin PRIVATE SDPD_MELT_OPENMP)
+endif()
 target_compile_definitions(sdpdmeltplugin PRIVATE ${LAMMPS_SIZES} LAMMPS_OMP_COMPAT=4)
 target_link_libraries(sdpdmeltplugin PRIVATE MPI::MPI_CXX)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(sdpdmeltplugin PRIVATE OpenMP::OpenMP_CXX)
 endif()
-target_compile_options(sdpdmeltplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# errno is never read: sqrt and friends compile to single instructions
+target_compile_options(sdpdmeltplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 set_target_properties(sdpdmeltplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Unit tests of the pure physics functions: no LAMMPS needed.

@@ -66,44 +66,48 @@ inline double viscous_heating(double a, double b, double vv, double ev)
   return 0.5 * (a * vv + b * ev * ev);
 }
 
-// Random force on i, F = dPi_ij / dt, from the symmetric part of the Wiener matrix drawn as
-// standard normals: w = {xx, yy, zz, xy, xz, yz} in 3D, {xx, yy, xy} in 2D, where the diagonal
-// entries have variance 1 and the off-diagonal ones variance 1/2 (the symmetrised matrix).
-// dPi = [A dWbar + (B/D) tr(dW) 1] . e  =  A Wsym . e + (B - A)/D tr(W) e, scaled by sqrt(dt)/dt.
+// The random force of Espanol & Revenga, dPi_ij = [A dWbar + (B/D) tr(dW) 1] . e_ij, is a
+// Gaussian vector whose covariance per unit time is
+//   (A^2/2) (1 - e e) + sigma_par^2 e e,   sigma_par^2 = ((D-1) A^2 + B^2) / D = 4 kB theta (a + b).
+// Only its projection on e enters the dynamics, so it can be drawn exactly from D standard
+// normals xi (an isotropic vector) instead of the D(D+1)/2 + 1 of the symmetric Wiener matrix:
+//   F = sigma_perp xi + (sigma_par - sigma_perp) (xi . e) e,   sigma_perp = A / sqrt(2),
+// since xi . e and the part of xi normal to e are independent standard normals.  F is odd in
+// (sigma_perp, sigma_par) together: the caller draws xi for the pair with the sign of the tag
+// order, so that the pair seen from j (xi -> -xi, e -> -e) gets exactly -F.  Amplitudes are
+// per sqrt(time): the caller multiplies by 1/sqrt(dt).
+
+// Per-type-pair factors of the amplitudes, sigma^2 = 4 kB theta Fdd * coef:
+// sigma_perp^2 = 4 kB theta a  ->  coef = a/Fdd,
+// sigma_par^2  = ((D-1) A^2 + max(B^2, 0)) / D  ->  coef = (2(D-1) a + max(D b - (D-2) a, 0)) / D.
+inline double noise_perp_coeff(double acoef) { return acoef > 0.0 ? acoef : 0.0; }
+
+template <int DIM> inline double noise_par_coeff(double acoef, double bcoef)
+{
+  const double b2 = DIM * bcoef - (DIM - 2.0) * acoef;
+  const double c = (2.0 * (DIM - 1.0) * acoef + (b2 > 0.0 ? b2 : 0.0)) / DIM;
+  return c > 0.0 ? c : 0.0;
+}
+
 template <int DIM>
-inline void random_force(double A, double B, const double *w, const double e[3], double inv_sqrt_dt,
+inline void random_force(double sigma_perp, double sigma_par, const double *xi, const double e[3],
                          double out[3])
 {
   if (DIM == 3) {
-    const double tr = w[0] + w[1] + w[2];
-    const double iso = (B - A) / 3.0 * tr;
-    out[0] = (A * (w[0] * e[0] + w[3] * e[1] + w[4] * e[2]) + iso * e[0]) * inv_sqrt_dt;
-    out[1] = (A * (w[3] * e[0] + w[1] * e[1] + w[5] * e[2]) + iso * e[1]) * inv_sqrt_dt;
-    out[2] = (A * (w[4] * e[0] + w[5] * e[1] + w[2] * e[2]) + iso * e[2]) * inv_sqrt_dt;
+    const double xe = (sigma_par - sigma_perp) * (xi[0] * e[0] + xi[1] * e[1] + xi[2] * e[2]);
+    out[0] = sigma_perp * xi[0] + xe * e[0];
+    out[1] = sigma_perp * xi[1] + xe * e[1];
+    out[2] = sigma_perp * xi[2] + xe * e[2];
   } else {
-    const double tr = w[0] + w[1];
-    const double iso = (B - A) / 2.0 * tr;
-    out[0] = (A * (w[0] * e[0] + w[2] * e[1]) + iso * e[0]) * inv_sqrt_dt;
-    out[1] = (A * (w[2] * e[0] + w[1] * e[1]) + iso * e[1]) * inv_sqrt_dt;
+    const double xe = (sigma_par - sigma_perp) * (xi[0] * e[0] + xi[1] * e[1]);
+    out[0] = sigma_perp * xi[0] + xe * e[0];
+    out[1] = sigma_perp * xi[1] + xe * e[1];
     out[2] = 0.0;
   }
 }
 
-// Number of standard normals a pair needs: the symmetric Wiener matrix plus one for heat noise.
-template <int DIM> constexpr int pair_noise_count() { return DIM == 3 ? 7 : 4; }
-
-// Pair noise as standard normals scaled to the symmetrised matrix (off-diagonals / sqrt 2).
-template <int DIM> inline void symmetrise_noise(double *w)
-{
-  constexpr double s = 0.70710678118654752440;
-  if (DIM == 3) {
-    w[3] *= s;
-    w[4] *= s;
-    w[5] *= s;
-  } else {
-    w[2] *= s;
-  }
-}
+// Standard normals a pair needs: D for the random force, one for the heat noise (index D).
+template <int DIM> constexpr int pair_noise_count() { return DIM + 1; }
 
 }    // namespace SDPDMelt
 

@@ -10,6 +10,7 @@
 #include "sdpd_rigid.h"
 #include "sdpd_wall.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -181,83 +182,132 @@ TEST(philox_known_answers)
 
 TEST(pair_noise_is_symmetric_and_keyed)
 {
-  double a[8], b[8], c[8], d[8];
-  pair_gaussians(7, 1000, 12, 345, 2, a);
-  pair_gaussians(7, 1000, 345, 12, 2, b);
-  pair_gaussians(7, 1001, 12, 345, 2, c);
-  pair_gaussians(8, 1000, 12, 345, 2, d);
+  double a[4], b[4], c[4], d[4], e[4];
+  pair_gaussians(7, 1000, 12, 345, a);
+  pair_gaussians(7, 1000, 345, 12, b);
+  pair_gaussians(7, 1001, 12, 345, c);
+  pair_gaussians(8, 1000, 12, 345, d);
+  pair_gaussians(7, 1000, 12 + (int64_t(1) << 32), 345, e);    // tags above 2^32 keep their bits
   bool ok = true;
-  for (int n = 0; n < 8; n++) {
+  for (int n = 0; n < 4; n++) {
     ok &= check(a[n] == b[n], "same numbers for (i,j) and (j,i)", a[n], b[n], 0);
     ok &= check(a[n] != c[n], "other numbers at the next step", a[n], c[n], 0);
     ok &= check(a[n] != d[n], "other numbers with another seed", a[n], d[n], 0);
+    ok &= check(a[n] != e[n], "other numbers for a tag 2^32 higher", a[n], e[n], 0);
   }
+  return ok;
+}
+
+TEST(fast_log_and_sincos_accuracy)
+{
+  // The branch-free log and sincos of the Box-Muller transform against libm, over the whole
+  // range the transform uses: the series are truncated at 4e-13 (sdpd_random.h); libm's own
+  // error is below 1 ulp.  Tolerances 2e-12 leave room for the rounding of the Horner sums.
+  double worst_log = 0.0, worst_trig = 0.0;
+  uint32_t x = 12345u;
+  for (int k = 0; k < 200000; k++) {
+    x = x * 1664525u + 1013904223u;
+    const double u = uint32_to_open_unit(x);
+    worst_log = std::max(worst_log, std::fabs(fast_log(u) - std::log(u)) / std::fabs(std::log(u)));
+    const uint32_t q = x >> 30;
+    const double f = (double(x & 0x3fffffffu) + 0.5) * 9.3132257461547852e-10;
+    double c, s;
+    fast_sincos_quadrant(q, f, c, s);
+    const double phi = 1.5707963267948966 * (q + f);
+    worst_trig = std::max({worst_trig, std::fabs(c - std::cos(phi)), std::fabs(s - std::sin(phi))});
+  }
+  // the extremes of the uniform numbers: u = 2^-33 and u = 1 - 2^-33
+  for (uint32_t w : {0u, 1u, 0x7fffffffu, 0x80000000u, 0xffffffffu}) {
+    const double u = uint32_to_open_unit(w);
+    worst_log = std::max(worst_log, std::fabs(fast_log(u) - std::log(u)) / std::fabs(std::log(u)));
+  }
+  bool ok = near_abs("fast_log relative error", worst_log, 0.0, 2e-12);
+  ok &= near_abs("fast_sincos error", worst_trig, 0.0, 2e-12);
   return ok;
 }
 
 TEST(gaussian_moments)
 {
   // 4e5 normals: standard errors 1.6e-3 (mean), 2.2e-3 (variance), 3.9e-3 (4th moment / 3).
-  const int npairs = 50000;
-  double s1 = 0, s2 = 0, s4 = 0, cross = 0;
+  const int npairs = 100000;
+  double s1 = 0, s2 = 0, s4 = 0, cross = 0, tail = 0;
   long n = 0;
   for (int p = 0; p < npairs; p++) {
-    double g[8];
-    pair_gaussians(12345, 77, p, p + 1, 2, g);
-    for (int k = 0; k < 8; k++) {
+    double g[4];
+    pair_gaussians(12345, 77, p, p + 1, g);
+    for (int k = 0; k < 4; k++) {
       s1 += g[k];
       s2 += g[k] * g[k];
       s4 += g[k] * g[k] * g[k] * g[k];
+      tail += std::fabs(g[k]) > 3.0;
       n++;
     }
-    cross += g[0] * g[5];
+    cross += g[0] * g[3];
   }
   bool ok = near_abs("mean", s1 / n, 0.0, 5 * 1.6e-3);
   ok &= near_abs("variance", s2 / n, 1.0, 5 * 2.2e-3);
   ok &= near_abs("kurtosis / 3", s4 / n / 3.0, 1.0, 5 * 3.9e-3);
   ok &= near_abs("correlation of two entries", cross / npairs, 0.0, 5.0 / std::sqrt(double(npairs)));
+  // P(|g| > 3) = 2.70e-3: 1080 expected of 4e5, Poisson standard error 33
+  ok &= near_abs("tail beyond 3 sigma", tail, 1080.0, 5 * 33.0);
   return ok;
 }
 
-// The random force's covariance against the fluctuation-dissipation amplitudes.
+// The random force's covariance against the fluctuation-dissipation amplitudes of Espanol and
+// Revenga's symmetric Wiener matrix: (A^2/2)(1 - ee) + (A^2 + 2A(B-A)/D + (B-A)^2/D) ee per dt.
 template <int DIM> bool noise_covariance()
 {
   const double kB = 1.380649e-23, Ti = 300.0, Tj = 310.0, eta = 1e-3, zeta = 2e-4, Fdd = 3.0;
-  const double a = friction_a_coeff<DIM>(eta, zeta) * Fdd, b = friction_b_coeff<DIM>(eta, zeta) * Fdd;
+  const double ac = friction_a_coeff<DIM>(eta, zeta), bc = friction_b_coeff<DIM>(eta, zeta);
+  const double a = ac * Fdd, b = bc * Fdd;
   const double theta = pair_theta(Ti, Tj);
   const double A2 = noise_A2(kB, theta, a), B2 = noise_B2<DIM>(kB, theta, a, b);
   const double A = std::sqrt(A2), B = std::sqrt(B2);
-  const double dt = 1e-3;
+  const double amp = std::sqrt(4.0 * kB * theta * Fdd);
+  const double sperp = amp * std::sqrt(noise_perp_coeff(ac));
+  const double spar = amp * std::sqrt(noise_par_coeff<DIM>(ac, bc));
   double e[3] = {0.48, -0.6, DIM == 3 ? 0.64 : 0.0};
   const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   for (double &c : e) c /= norm;
+  // a unit vector normal to e
+  double t[3] = {-e[1], e[0], 0.0};
+  const double tn = std::sqrt(t[0] * t[0] + t[1] * t[1]);
+  for (double &c : t) c /= tn;
   const int nsample = 200000;
-  double total = 0, normal = 0;
+  double total = 0, normal = 0, tangent = 0, mixed = 0;
   for (int s = 0; s < nsample; s++) {
-    double g[8];
-    pair_gaussians(99, s, 1, 2, DIM == 3 ? 2 : 1, g);
-    symmetrise_noise<DIM>(g);
+    double g[4];
+    pair_gaussians(99, s, 1, 2, g);
     double fr[3];
-    random_force<DIM>(A, B, g, e, 1.0 / std::sqrt(dt), fr);
+    random_force<DIM>(sperp, spar, g, e, fr);
     const double fe = fr[0] * e[0] + fr[1] * e[1] + fr[2] * e[2];
-    total += (fr[0] * fr[0] + fr[1] * fr[1] + fr[2] * fr[2]) * dt;
-    normal += fe * fe * dt;
+    const double ft = fr[0] * t[0] + fr[1] * t[1] + fr[2] * t[2];
+    total += fr[0] * fr[0] + fr[1] * fr[1] + fr[2] * fr[2];
+    normal += fe * fe;
+    tangent += ft * ft;
+    mixed += fe * ft;
   }
   total /= nsample;
   normal /= nsample;
-  // <|dPi|^2> = Tr dt; normal part: A^2 + 2A(B-A)/D + (B-A)^2/D per dt.
+  tangent /= nsample;
+  mixed /= nsample;
   const double want_total = noise_trace<DIM>(A2, B2);
   const double want_normal = A2 + 2 * A * (B - A) / DIM + (B - A) * (B - A) / DIM;
+  // the amplitudes themselves are exact
+  bool ok = near_rel("sigma_perp^2 = A^2/2", sperp * sperp, 0.5 * A2, 1e-13);
+  ok &= near_rel("sigma_par^2", spar * spar, want_normal, 1e-13);
   // sample variance of a chi-square-like mean: relative standard error <= sqrt(2/n) = 3.2e-3
-  bool ok = near_rel("<|F|^2> dt", total, want_total, 5 * 3.2e-3);
+  ok &= near_rel("<|F|^2> dt", total, want_total, 5 * 3.2e-3);
   ok &= near_rel("<(F.e)^2> dt", normal, want_normal, 5 * 3.2e-3);
-  // antisymmetry: the same Wiener matrix with e -> -e gives -F
-  double g[8], f1[3], f2[3];
-  pair_gaussians(99, 5, 1, 2, 2, g);
-  symmetrise_noise<DIM>(g);
+  ok &= near_rel("<(F.t)^2> dt", tangent, 0.5 * A2, 5 * 3.2e-3);
+  // <(F.e)(F.t)> = 0 with standard error sqrt(<fe^2><ft^2>/n)
+  ok &= near_abs("<(F.e)(F.t)> dt", mixed, 0.0, 5 * std::sqrt(want_normal * 0.5 * A2 / nsample));
+  // antisymmetry: the pair seen from j (e -> -e, the tag-order sign flips xi) gets exactly -F
+  double g[4], f1[3], f2[3];
+  pair_gaussians(99, 5, 1, 2, g);
   const double me[3] = {-e[0], -e[1], -e[2]};
-  random_force<DIM>(A, B, g, e, 1.0, f1);
-  random_force<DIM>(A, B, g, me, 1.0, f2);
+  random_force<DIM>(sperp, spar, g, e, f1);
+  random_force<DIM>(-sperp, -spar, g, me, f2);
   for (int k = 0; k < 3; k++) ok &= near_abs("F(-e) = -F(e)", f1[k] + f2[k], 0.0, 1e-30);
   return ok;
 }
