@@ -3,6 +3,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_sdpd_melt.h"
+#include "pair_sdpd_melt_loops.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -21,6 +22,7 @@
 #include "sdpd_pair_terms.h"
 #include "sdpd_random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -28,7 +30,6 @@ using namespace LAMMPS_NS;
 using namespace SDPDMelt;
 
 namespace {
-enum { STAGE_DENSITY, STAGE_STATE, STAGE_HEAT };
 
 const char cite_sdpd_melt[] =
     "pair sdpd/melt command: doi:10.1103/PhysRevE.67.026705\n\n"
@@ -68,9 +69,10 @@ bool yes_no(const char *style, const char *key, const char *value, Error *error)
 
 PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
     Pair(lmp), mat(nullptr), mat_set(nullptr), cut(nullptr), cut_set(nullptr),
-    kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), nmax(0), numdens(nullptr),
+    kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), noise_perp(nullptr),
+    noise_par(nullptr), nmax(0), numdens(nullptr),
     temp(nullptr), press(nullptr), heat(nullptr), fnc(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
-    state_valid(false), state_nlocal(-1), loop_ev(nullptr), loop_noev(nullptr)
+    state_valid(false), state_nlocal(-1), reproducible_flag(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_melt);
   single_enable = 0;
@@ -104,6 +106,8 @@ PairSDPDMelt::~PairSDPDMelt()
     memory->destroy(cut_set);
     memory->destroy(acoef);
     memory->destroy(bcoef);
+    memory->destroy(noise_perp);
+    memory->destroy(noise_par);
     memory->destroy(kappa_ij);
     memory->destroy(kern);
     delete[] mat;
@@ -121,6 +125,8 @@ void PairSDPDMelt::allocate()
   memory->create(cut_set, n, n, "pair:cut_set");
   memory->create(acoef, n, n, "pair:acoef");
   memory->create(bcoef, n, n, "pair:bcoef");
+  memory->create(noise_perp, n, n, "pair:noise_perp");
+  memory->create(noise_par, n, n, "pair:noise_par");
   memory->create(kappa_ij, n, n, "pair:kappa_ij");
   memory->create(kern, n, n, "pair:kern");
   for (int i = 0; i < n; i++)
@@ -128,6 +134,7 @@ void PairSDPDMelt::allocate()
       setflag[i][j] = 0;
       cut_set[i][j] = 0;
       cut[i][j] = cutsq[i][j] = acoef[i][j] = bcoef[i][j] = kappa_ij[i][j] = 0.0;
+      noise_perp[i][j] = noise_par[i][j] = 0.0;
       kern[i][j] = KernelCoeffs();
     }
   mat = new Material[n];
@@ -150,7 +157,7 @@ void PairSDPDMelt::settings(int narg, char **arg)
   eos = EOS_SEPARABLE;
   seed = 0;
   noise_flag = conduction_flag = bulk_flag = tension_flag = 1;
-  zeta_cap_flag = 0;
+  zeta_cap_flag = reproducible_flag = 0;
   cut_global = utils::numeric(FLERR, arg[0], false, lmp);
   if (cut_global <= 0.0)
     error->all(FLERR, "{}: cutoff = {} is out of range (must be > 0, distance units)", style,
@@ -188,6 +195,8 @@ void PairSDPDMelt::settings(int narg, char **arg)
       tension_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "zeta/cap") == 0) {
       zeta_cap_flag = yes_no(style, key, val, error);
+    } else if (strcmp(key, "reproducible") == 0) {
+      reproducible_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "seed") == 0) {
       seed = utils::inumeric(FLERR, val, false, lmp);
       if (seed <= 0) error->all(FLERR, "{} seed: {} is out of range (must be > 0)", style, val);
@@ -195,7 +204,7 @@ void PairSDPDMelt::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "{}: unknown keyword '{}' (accepted: kernel, eos, noise, seed, conduction, "
-                 "bulk, zeta/cap, tension)",
+                 "bulk, zeta/cap, tension, reproducible)",
                  style, key);
     }
   }
@@ -362,7 +371,10 @@ void PairSDPDMelt::init_style()
   apply_fusion();
   density_sources.clear();    // the fixes that add density register again in their init()
   find_entropy();
-  neighbor->add_request(this);
+  // reproducible: a full list, sorted by tag after every build; every pair is evaluated from
+  // both sides and the fdotr virial (which needs the ghosts' forces) is replaced by tallies
+  neighbor->add_request(this, reproducible_flag ? NeighConst::REQ_FULL : NeighConst::REQ_DEFAULT);
+  no_virial_fdotr_compute = reproducible_flag ? 1 : 0;
   // The default skin of units si/cgs (1 mm / 0.1 cm) dwarfs micrometre-scale cutoffs and makes
   // neighbour lists of the whole box.
   if (neighbor->skin > cut_global && comm->me == 0)
@@ -371,12 +383,6 @@ void PairSDPDMelt::init_style()
                    "cutoff (neighbor 0.2*cutoff bin) saves memory and time",
                    style, neighbor->skin, cut_global);
 
-  const int dim = domain->dimension;
-  if (kernel == KERNEL_LUCY) {
-    if (dim == 3) select_loops<KERNEL_LUCY, 3>(); else select_loops<KERNEL_LUCY, 2>();
-  } else {
-    if (dim == 3) select_loops<KERNEL_WENDLAND_C2, 3>(); else select_loops<KERNEL_WENDLAND_C2, 2>();
-  }
 }
 
 double PairSDPDMelt::init_one(int i, int j)
@@ -402,6 +408,7 @@ double PairSDPDMelt::init_one(int i, int j)
     if (req.rigid && i == req.solid && j == req.solid) acoef[i][j] = bcoef[i][j] = 0.0;
   acoef[j][i] = acoef[i][j];
   bcoef[j][i] = bcoef[i][j];
+  set_noise_coeffs(i, j);
   kappa_ij[i][j] = kappa_ij[j][i] =
       conduction_flag ? harmonic_mean(mat[i].kappa, mat[j].kappa) : 0.0;
 
@@ -547,8 +554,20 @@ void PairSDPDMelt::apply_fusion()
       continue;
     SDPDMelt::set_fusion(mat[req.solid], mat[req.liquid], req.T_m, entropy_of_fusion(req.solid));
     // a rigid body has no internal friction; init_one() does the same at every run
-    if (req.rigid) acoef[req.solid][req.solid] = bcoef[req.solid][req.solid] = 0.0;
+    if (req.rigid) {
+      acoef[req.solid][req.solid] = bcoef[req.solid][req.solid] = 0.0;
+      set_noise_coeffs(req.solid, req.solid);
+    }
   }
+}
+
+// sqrt of the noise amplitude factors of type pair (i, j), from its friction coefficients
+void PairSDPDMelt::set_noise_coeffs(int i, int j)
+{
+  const double a = acoef[i][j], b = bcoef[i][j];
+  noise_perp[i][j] = noise_perp[j][i] = std::sqrt(noise_perp_coeff(a));
+  noise_par[i][j] = noise_par[j][i] =
+      std::sqrt(domain->dimension == 3 ? noise_par_coeff<3>(a, b) : noise_par_coeff<2>(a, b));
 }
 
 double PairSDPDMelt::thermal_x(int i)
@@ -590,15 +609,33 @@ void PairSDPDMelt::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_peratom();
+  if (reproducible_flag && neighbor->ago == 0) sort_neighbors_by_tag();
+  const int nlocal = atom->nlocal;
+  const int nclear = loop_mode() == LOOP_HALF_ON ? nlocal + atom->nghost : nlocal;
+  const int inum = list->inum;
 
-  compute_number_density();
+  // number density -> EOS -> ghosts
+  for (int i = 0; i < nclear; i++) numdens[i] = 0.0;
+  dispatch_geometry([&](auto k, auto d, auto m) { density_range<k, d, m>(0, inum, numdens); });
+  finish_density();
   compute_thermo_state();
   comm_stage = STAGE_STATE;
   comm->forward_comm(this);
 
-  (this->*(evflag ? loop_ev : loop_noev))();
+  // forces and heat rates
+  clear_peratom(nclear);
+  const LoopOut out{atom->f, heat, fnc};
+  const bool full = reproducible_flag;
+  auto tally = [this, nlocal, full](int i, int j, double fx, double fy, double fz, double dx,
+                                    double dy, double dz) {
+    if (full) ev_tally_xyz_full(i, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    else ev_tally_xyz(i, j, nlocal, force->newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+  };
+  dispatch_pair(evflag, [&](auto k, auto d, auto m, auto e, auto n, auto c) {
+    pair_range<k, d, m, e, n, c>(0, inum, out, scratch, tally);
+  });
 
-  if (force->newton_pair) {
+  if (loop_mode() == LOOP_HALF_ON) {
     comm_stage = STAGE_HEAT;
     comm->reverse_comm(this);
   }
@@ -607,64 +644,43 @@ void PairSDPDMelt::compute(int eflag, int vflag)
   state_nlocal = atom->nlocal;
 }
 
-void PairSDPDMelt::compute_number_density()
+void PairSDPDMelt::clear_peratom(int n)
 {
-  const int newton = force->newton_pair;
-  const int dim = domain->dimension;
-  if (kernel == KERNEL_LUCY) {
-    if (dim == 3) newton ? density_loop<KERNEL_LUCY, 3, 1>() : density_loop<KERNEL_LUCY, 3, 0>();
-    else newton ? density_loop<KERNEL_LUCY, 2, 1>() : density_loop<KERNEL_LUCY, 2, 0>();
-  } else {
-    if (dim == 3)
-      newton ? density_loop<KERNEL_WENDLAND_C2, 3, 1>() : density_loop<KERNEL_WENDLAND_C2, 3, 0>();
-    else
-      newton ? density_loop<KERNEL_WENDLAND_C2, 2, 1>() : density_loop<KERNEL_WENDLAND_C2, 2, 0>();
-  }
-  if (newton) {
+  for (int i = 0; i < n; i++) heat[i] = fnc[i][0] = fnc[i][1] = fnc[i][2] = 0.0;
+}
+
+// After the kernel sum: the ghosts' shares (newton on) and the walls' virtual particles.
+void PairSDPDMelt::finish_density()
+{
+  if (loop_mode() == LOOP_HALF_ON) {
     comm_stage = STAGE_DENSITY;
     comm->reverse_comm(this);
   }
   for (auto *src : density_sources) src->add_number_density(numdens);
 }
 
-template <int KERNEL, int DIM, int NEWTON> void PairSDPDMelt::density_loop()
+// keyword reproducible: every atom's neighbours in the order of their tags (periodic images of
+// one atom by position), so that the sums over them do not depend on the order of the atoms in
+// memory, which restarts, sorting and migration change.
+void PairSDPDMelt::sort_neighbors_by_tag()
 {
+  const tagint *const tag = atom->tag;
   const double *const *const x = atom->x;
-  const int *const type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nclear; i++) numdens[i] = 0.0;
-
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double *const cutsqi = cutsq[itype];
-    const KernelCoeffs *const kerni = kern[itype];
-    double di = kerni[itype].wcoef;    // self term: w(0) = 1 for both kernels
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double dx = xi - x[j][0], dy = yi - x[j][1];
-      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsqi[jtype]) continue;
-      const double w = kernel_w<KERNEL>(std::sqrt(rsq), kerni[jtype]);
-      di += w;
-      if (NEWTON || j < nlocal) numdens[j] += w;
-    }
-    numdens[i] += di;
+  auto before = [tag, x](int a, int b) {
+    a &= NEIGHMASK;
+    b &= NEIGHMASK;
+    if (tag[a] != tag[b]) return tag[a] < tag[b];
+    if (x[a][0] != x[b][0]) return x[a][0] < x[b][0];
+    if (x[a][1] != x[b][1]) return x[a][1] < x[b][1];
+    return x[a][2] < x[b][2];
+  };
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    std::sort(list->firstneigh[i], list->firstneigh[i] + list->numneigh[i], before);
   }
 }
 
-void PairSDPDMelt::compute_thermo_state()
+void PairSDPDMelt::compute_thermo_state(bool tally_energy)
 {
   const double *const S = entropy();
   const int *const type = atom->type;
@@ -686,144 +702,23 @@ void PairSDPDMelt::compute_thermo_state()
                  atom->tag[i], st.T, st.P, S[i], V, update->ntimestep);
     temp[i] = st.T;
     press[i] = st.P;
-    if (eflag_either) {
-      const double U = eos_energy_any(eos, S[i], V, V0, C, m);
-      if (eflag_global) eng_vdwl += U;
-      if (eflag_atom) eatom[i] += U;
-    }
   }
+  if (tally_energy && eflag_either) tally_eos_energy();
 }
 
-/* ----------------------------------------------------------------------
-   The pair loop: forces (conservative, dissipative, random) and heat rates T dS/dt
-   (viscous heating, conduction, noise work, Ito term, heat noise).
-------------------------------------------------------------------------- */
-
-template <int KERNEL, int DIM, int NEWTON, int EVFLAG, int NOISE, int COND>
-void PairSDPDMelt::pair_loop()
+// The internal energy U(S, V) of the owned atoms as the pair's energy.
+void PairSDPDMelt::tally_eos_energy()
 {
-  const double *const *const x = atom->x;
-  const double *const *const v = atom->v;
-  double *const *const f = atom->f;
+  const double *const S = entropy();
   const int *const type = atom->type;
-  const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int nclear = NEWTON ? nlocal + atom->nghost : nlocal;
-  for (int i = 0; i < nclear; i++) heat[i] = fnc[i][0] = fnc[i][1] = fnc[i][2] = 0.0;
-
-  const double kB = force->boltz;
-  const double inv_sqrt_dt = NOISE ? 1.0 / std::sqrt(update->dt) : 0.0;
-  const bigint step = update->ntimestep;
-  const uint32_t useed = uint32_t(seed);
-  constexpr int nblock = DIM == 3 ? 2 : 1;
-
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = list->numneigh;
-  int **const firstneigh = list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = DIM == 3 ? v[i][2] : 0.0;
-    const double di = numdens[i], Ti = temp[i];
-    const double Pi_d2 = press[i] / (di * di);
-    const double *const cutsqi = cutsq[itype];
-    const KernelCoeffs *const kerni = kern[itype];
-    const double *const acoefi = acoef[itype];
-    const double *const bcoefi = bcoef[itype];
-    const double *const kappai = kappa_ij[itype];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, qi = 0.0;
-    double gxi = 0.0, gyi = 0.0, gzi = 0.0;    // non-conservative part of the force
-
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double dx = xi - x[j][0], dy = yi - x[j][1];
-      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsqi[jtype]) continue;
-      if (rsq == 0.0) coincident(i, j);
-
-      const double r = std::sqrt(rsq);
-      const double inv_r = 1.0 / r;
-      const double F = kernel_f<KERNEL>(r, kerni[jtype]);
-      const double dj = numdens[j], Tj = temp[j];
-      const double Fdd = F / (di * dj);
-      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
-      const double dvz = DIM == 3 ? vzi - v[j][2] : 0.0;
-      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-      const double ev = ex * dvx + ey * dvy + ez * dvz;
-      const double vv = dvx * dvx + dvy * dvy + dvz * dvz;
-
-      // conservative (eq. 4) and dissipative (eq. 5) forces
-      const double fcons = (Pi_d2 + press[j] / (dj * dj)) * F;
-      const double a = acoefi[jtype] * Fdd, b = bcoefi[jtype] * Fdd;
-      double gx = -a * dvx - b * ev * ex;
-      double gy = -a * dvy - b * ev * ey;
-      double gz = DIM == 3 ? -a * dvz - b * ev * ez : 0.0;
-
-      // heat received by each of i and j; qdiff is added to i and subtracted from j
-      double qsym = viscous_heating(a, b, vv, ev);
-      double qdiff = 0.0;
-      double kappa = 0.0;
-      if (COND) {
-        kappa = kappai[jtype];
-        qdiff = conduction_rate(kappa, Fdd, Ti, Tj);
-      }
-
-      if (NOISE) {
-        double g[4 * nblock];
-        pair_gaussians(useed, step, tag[i], tag[j], nblock, g);
-        symmetrise_noise<DIM>(g);
-        const double theta = pair_theta(Ti, Tj);
-        const double A2 = noise_A2(kB, theta, a);
-        const double B2 = noise_B2<DIM>(kB, theta, a, b);
-        const double e[3] = {ex, ey, ez};
-        double fr[3];
-        random_force<DIM>(std::sqrt(A2), std::sqrt(B2 > 0.0 ? B2 : 0.0), g, e, inv_sqrt_dt, fr);
-        gx += fr[0];
-        gy += fr[1];
-        gz += fr[2];
-        // noise work; the Ito drift is booked per atom by fix sdpd/melt/nve (see kick())
-        qsym += -0.5 * (fr[0] * dvx + fr[1] * dvy + fr[2] * dvz);
-        if (COND) {
-          const double sign = tag[i] < tag[j] ? 1.0 : -1.0;
-          constexpr int iheat = pair_noise_count<DIM>() - 1;    // the heat-noise normal
-          qdiff += sign * std::sqrt(heat_noise_C2(kB, kappa, Ti, Tj, Fdd)) * g[iheat] * inv_sqrt_dt;
-        }
-      }
-
-      const double fx = fcons * dx + gx, fy = fcons * dy + gy;
-      const double fz = DIM == 3 ? fcons * dz + gz : 0.0;
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      gxi += gx;
-      gyi += gy;
-      gzi += gz;
-      qi += qsym + qdiff;
-      if (NEWTON || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        if (DIM == 3) f[j][2] -= fz;
-        fnc[j][0] -= gx;
-        fnc[j][1] -= gy;
-        if (DIM == 3) fnc[j][2] -= gz;
-        heat[j] += qsym - qdiff;
-      }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
-    }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    if (DIM == 3) f[i][2] += fzi;
-    heat[i] += qi;
-    fnc[i][0] += gxi;
-    fnc[i][1] += gyi;
-    if (DIM == 3) fnc[i][2] += gzi;
+  for (int i = 0; i < nlocal; i++) {
+    if (!mat_set[type[i]]) continue;
+    const Material &m = mat[type[i]];
+    const double mass = particle_mass(i);
+    const double U = eos_energy_any(eos, S[i], 1.0 / numdens[i], mass / m.rho0, mass * m.cv, m);
+    if (eflag_global) eng_vdwl += U;
+    if (eflag_atom) eatom[i] += U;
   }
 }
 
@@ -834,21 +729,6 @@ void PairSDPDMelt::coincident(int i, int j)
              "the pair direction is undefined (particles clumped: see pair_style keyword tension)",
              atom->tag[i], atom->tag[j], atom->x[i][0], atom->x[i][1], atom->x[i][2],
              update->ntimestep);
-}
-
-// Choose the pair-loop instantiation for the current switches.
-template <int KERNEL, int DIM> void PairSDPDMelt::select_loops()
-{
-#define SDPD_LOOP(N, E, R, C) &PairSDPDMelt::pair_loop<KERNEL, DIM, N, E, R, C>
-  static const PairLoop table[2][2][2][2] = {
-      {{{SDPD_LOOP(0, 0, 0, 0), SDPD_LOOP(0, 0, 0, 1)}, {SDPD_LOOP(0, 0, 1, 0), SDPD_LOOP(0, 0, 1, 1)}},
-       {{SDPD_LOOP(0, 1, 0, 0), SDPD_LOOP(0, 1, 0, 1)}, {SDPD_LOOP(0, 1, 1, 0), SDPD_LOOP(0, 1, 1, 1)}}},
-      {{{SDPD_LOOP(1, 0, 0, 0), SDPD_LOOP(1, 0, 0, 1)}, {SDPD_LOOP(1, 0, 1, 0), SDPD_LOOP(1, 0, 1, 1)}},
-       {{SDPD_LOOP(1, 1, 0, 0), SDPD_LOOP(1, 1, 0, 1)}, {SDPD_LOOP(1, 1, 1, 0), SDPD_LOOP(1, 1, 1, 1)}}}};
-#undef SDPD_LOOP
-  const int n = force->newton_pair ? 1 : 0;
-  loop_noev = table[n][0][noise_flag][conduction_flag];
-  loop_ev = table[n][1][noise_flag][conduction_flag];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -959,20 +839,20 @@ void PairSDPDMelt::read_restart(FILE *fp)
 void PairSDPDMelt::write_restart_settings(FILE *fp)
 {
   fwrite(&cut_global, sizeof(double), 1, fp);
-  const int flags[8] = {kernel, eos, seed, noise_flag, conduction_flag, bulk_flag, zeta_cap_flag,
-                        tension_flag};
-  fwrite(flags, sizeof(int), 8, fp);
+  const int flags[9] = {kernel, eos, seed, noise_flag, conduction_flag, bulk_flag, zeta_cap_flag,
+                        tension_flag, reproducible_flag};
+  fwrite(flags, sizeof(int), 9, fp);
 }
 
 void PairSDPDMelt::read_restart_settings(FILE *fp)
 {
-  int flags[8];
+  int flags[9];
   if (comm->me == 0) {
     utils::sfread(FLERR, &cut_global, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, flags, sizeof(int), 8, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), 9, fp, nullptr, error);
   }
   MPI_Bcast(&cut_global, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(flags, 8, MPI_INT, 0, world);
+  MPI_Bcast(flags, 9, MPI_INT, 0, world);
   kernel = flags[0];
   eos = flags[1];
   seed = flags[2];
@@ -981,6 +861,7 @@ void PairSDPDMelt::read_restart_settings(FILE *fp)
   bulk_flag = flags[5];
   zeta_cap_flag = flags[6];
   tension_flag = flags[7];
+  reproducible_flag = flags[8];
 }
 
 void PairSDPDMelt::write_data(FILE *fp)

@@ -3,18 +3,22 @@
    (Espanol & Revenga, Phys. Rev. E 67, 026705, 2003) with per-particle entropy.
 
    compute() = number density (kernel sum) -> EOS (T, P) -> forward ghosts -> one pair loop
-   for forces and heat rates -> reverse heat.  The pair loop is a template over the switches
-   (dimension, kernel, newton, energy/virial, noise, conduction), chosen once in init_style().
+   for forces and heat rates -> reverse heat.  The loops (pair_sdpd_melt_loops.h) are templates
+   over the switches (dimension, kernel, list mode, energy/virial, noise, conduction), so that a
+   switched-off term costs nothing.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_SDPD_MELT_H
 #define LMP_PAIR_SDPD_MELT_H
 
 #include "atom.h"
+#include "domain.h"
+#include "force.h"
 #include "pair.h"
 #include "sdpd_eos.h"
 #include "sdpd_kernels.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -133,29 +137,69 @@ class PairSDPDMelt : public Pair {
   SDPDMelt::KernelCoeffs **kern;
   // friction coefficients per type pair: a = acoef Fdd, b = bcoef Fdd, kappa_ij
   double **acoef, **bcoef, **kappa_ij;
+  // sqrt of the random-force amplitude factors (sdpd_pair_terms.h: noise_perp/par_coeff)
+  double **noise_perp, **noise_par;
 
   // per atom (owned + ghost)
   int nmax;
   double *numdens, *temp, *press, *heat;
   double **fnc;
   int entropy_index;
+  enum { STAGE_DENSITY, STAGE_STATE, STAGE_HEAT };
   int comm_stage;
   bool state_valid;
   int state_nlocal;
 
-  using PairLoop = void (PairSDPDMelt::*)();
-  PairLoop loop_ev, loop_noev;
+  int reproducible_flag;    // full list in tag order: sums independent of memory order
+
+ public:
+  // ---- the neighbour loops (pair_sdpd_melt_loops.h), shared with pair sdpd/melt/omp -------
+  enum { LOOP_HALF_OFF, LOOP_HALF_ON, LOOP_FULL };
+  // where a range of the pair loop writes its forces, heat rates and non-conservative forces
+  struct LoopOut {
+    double **f;
+    double *heat;
+    double **fnc;
+  };
+  // per-thread scratch of the pair loop: the neighbours inside the cutoff and their random
+  // numbers
+  struct LoopScratch {
+    std::vector<int> j;
+    std::vector<uint32_t> w[4];
+    std::vector<double> g[4];
+    void reserve(int n)
+    {
+      if (int(j.size()) >= n) return;
+      j.resize(n);
+      for (auto &a : w) a.resize(n);
+      for (auto &a : g) a.resize(n);
+    }
+  };
+
+ protected:
+  LoopScratch scratch;
+  int loop_mode() const
+  {
+    return reproducible_flag ? LOOP_FULL : (force->newton_pair ? LOOP_HALF_ON : LOOP_HALF_OFF);
+  }
+  template <class F> void dispatch_geometry(F &&f);
+  template <class F> void dispatch_pair(int ev, F &&f);
+  template <int KERNEL, int DIM, int MODE> void density_range(int iifrom, int iito, double *dens);
+  template <int KERNEL, int DIM, int MODE, int EVFLAG, int NOISE, int COND, class Tally>
+  void pair_range(int iifrom, int iito, const LoopOut &out, LoopScratch &scr, Tally &&tally);
+  // the steps of compute() around the loops
+  void sort_neighbors_by_tag();
+  void clear_peratom(int n);
+  void finish_density();
 
   void allocate();
   void grow_peratom();
   void compute_number_density();
-  void compute_thermo_state();
+  void compute_thermo_state(bool tally_energy = true);
+  void tally_eos_energy();
   void find_entropy();
   [[noreturn]] void coincident(int i, int j);
 
-  template <int KERNEL, int DIM, int NEWTON> void density_loop();
-  template <int KERNEL, int DIM, int NEWTON, int EVFLAG, int NOISE, int COND> void pair_loop();
-  template <int KERNEL, int DIM> void select_loops();
 
   struct FusionRequest {
     int solid, liquid;
@@ -166,6 +210,7 @@ class PairSDPDMelt : public Pair {
   std::vector<FusionRequest> fusion;
   std::vector<SDPDMeltDensitySource *> density_sources;
   void apply_fusion();
+  void set_noise_coeffs(int i, int j);
 
   void parse_coeff_keywords(int, char **, SDPDMelt::Material &, int &, double &, int &);
 };

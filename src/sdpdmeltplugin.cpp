@@ -14,12 +14,18 @@
 #include "fix_sdpd_melt_surface.h"
 #include "fix_sdpd_melt_wall.h"
 #include "pair_sdpd_melt.h"
+#ifdef SDPD_MELT_OPENMP
+#include "pair_sdpd_melt_omp.h"
+#endif
 #include "sdpd_melt_temperature.h"
 
 using namespace LAMMPS_NS;
 
 namespace {
 Pair *pair_creator(LAMMPS *lmp) { return new PairSDPDMelt(lmp); }
+#ifdef SDPD_MELT_OPENMP
+Pair *pair_omp_creator(LAMMPS *lmp) { return new PairSDPDMeltOMP(lmp); }
+#endif
 Fix *fix_nve_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltNVE(lmp, narg, arg); }
 Fix *fix_phase_creator(LAMMPS *lmp, int narg, char **arg)
 {
@@ -67,6 +73,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   auto reg = (lammpsplugin_regfunc) regfunc;
   add(reg, lmp, handle, "pair", "sdpd/melt", "non-isothermal SDPD with entropy (sdpd-melt)",
       (void *) &pair_creator, false);
+#ifdef SDPD_MELT_OPENMP
+  add(reg, lmp, handle, "pair", "sdpd/melt/omp", "OpenMP variant of pair sdpd/melt (sdpd-melt)",
+      (void *) &pair_omp_creator, false);
+#endif
   add(reg, lmp, handle, "fix", "sdpd/melt/nve", "velocity-Verlet for x, v and entropy (sdpd-melt)",
       (void *) &fix_nve_creator, true);
   add(reg, lmp, handle, "fix", "sdpd/melt/phase", "ice that melts: phase change, rigid ice (sdpd-melt)",

@@ -24,13 +24,16 @@ RunDeck = Callable[..., RunResult]
 
 @pytest.fixture
 def run_deck(tmp_path: Path) -> RunDeck:
-    """run_deck("box.lmp", np=2, name="x", newton="off", ...) -> RunResult, in tmp_path/name."""
+    """run_deck("box.lmp", np=2, name="x", extra_args=("-sf", "omp"), newton="off", ...) ->
+    RunResult, in tmp_path/name."""
 
-    def _run(deck: str, np: int = 1, name: str = "run", **variables: object) -> RunResult:
+    def _run(deck: str, np: int = 1, name: str = "run", extra_args: tuple[str, ...] = (),
+             **variables: object) -> RunResult:
         workdir = tmp_path / name
         workdir.mkdir(parents=True, exist_ok=True)
         return run(DECKS / deck, np=np, variables={k: str(v) for k, v in variables.items()},
-                   workdir=workdir, log=workdir / "log.lammps", timeout=600)
+                   workdir=workdir, log=workdir / "log.lammps", timeout=600,
+                   extra_args=extra_args)
 
     return _run
 

@@ -1,0 +1,281 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-melt: the neighbour loops of pair_style sdpd/melt (and sdpd/melt/omp), as templates over
+   a range of the neighbour list so that threads can share them.
+
+   MODE: LOOP_HALF_OFF (half list, newton off), LOOP_HALF_ON (half list, newton on), LOOP_FULL
+   (full list sorted by tag, keyword reproducible: every atom sums its own pairs in tag order and
+   nothing is written to the neighbours, so the sums do not depend on the order of atoms in
+   memory, on the thread count, or on when the list was built).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_SDPD_MELT_LOOPS_H
+#define LMP_PAIR_SDPD_MELT_LOOPS_H
+
+#include "pair_sdpd_melt.h"
+
+#include "force.h"
+#include "neigh_list.h"
+#include "update.h"
+
+#include "sdpd_pair_terms.h"
+#include "sdpd_random.h"
+
+#include <cmath>
+#include <type_traits>
+
+namespace LAMMPS_NS {
+
+template <int N> using IntC = std::integral_constant<int, N>;
+
+// Call f(IntC<KERNEL>, IntC<DIM>, IntC<MODE>) for the current settings.
+template <class F> void PairSDPDMelt::dispatch_geometry(F &&f)
+{
+  using namespace SDPDMelt;
+  const int dim = domain->dimension;
+  const int mode = loop_mode();
+  auto by_mode = [&](auto k, auto d) {
+    if (mode == LOOP_FULL) f(k, d, IntC<LOOP_FULL>{});
+    else if (mode == LOOP_HALF_ON) f(k, d, IntC<LOOP_HALF_ON>{});
+    else f(k, d, IntC<LOOP_HALF_OFF>{});
+  };
+  auto by_dim = [&](auto k) {
+    if (dim == 3) by_mode(k, IntC<3>{});
+    else by_mode(k, IntC<2>{});
+  };
+  if (kernel == KERNEL_LUCY) by_dim(IntC<KERNEL_LUCY>{});
+  else by_dim(IntC<KERNEL_WENDLAND_C2>{});
+}
+
+// Call f(IntC<KERNEL>, IntC<DIM>, IntC<MODE>, IntC<EVFLAG>, IntC<NOISE>, IntC<COND>).
+template <class F> void PairSDPDMelt::dispatch_pair(int ev, F &&f)
+{
+  dispatch_geometry([&](auto k, auto d, auto m) {
+    auto by_cond = [&](auto e, auto n) {
+      if (conduction_flag) f(k, d, m, e, n, IntC<1>{});
+      else f(k, d, m, e, n, IntC<0>{});
+    };
+    auto by_noise = [&](auto e) {
+      if (noise_flag) by_cond(e, IntC<1>{});
+      else by_cond(e, IntC<0>{});
+    };
+    if (ev) by_noise(IntC<1>{});
+    else by_noise(IntC<0>{});
+  });
+}
+
+/* ----------------------------------------------------------------------
+   Number density d_i = sum_j W_ij (self term included) of the atoms ilist[iifrom..iito) into
+   dens (zeroed by the caller; with LOOP_HALF_ON ghosts get their share for the reverse comm).
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int DIM, int MODE>
+void PairSDPDMelt::density_range(int iifrom, int iito, double *dens)
+{
+  using namespace SDPDMelt;
+  const double *const *const x = atom->x;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double *const cutsqi = cutsq[itype];
+    const KernelCoeffs *const kerni = kern[itype];
+    double di = kerni[itype].wcoef;    // self term: w(0) = 1 for both kernels
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsqi[jtype]) continue;
+      const double w = kernel_w<KERNEL>(std::sqrt(rsq), kerni[jtype]);
+      di += w;
+      if (MODE == LOOP_HALF_ON || (MODE == LOOP_HALF_OFF && j < nlocal)) dens[j] += w;
+    }
+    dens[i] += di;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   The pair loop over ilist[iifrom..iito): forces (conservative, dissipative, random) and heat
+   rates T dS/dt (viscous heating, conduction, noise work, heat noise) into out.  For each atom
+   the neighbours inside the cutoff are gathered first, so that their random numbers are drawn
+   in one vectorised batch (box_muller_batch), then the pairs are evaluated.
+   tally(i, j, fx, fy, fz, dx, dy, dz) books the virial when EVFLAG is set.
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int DIM, int MODE, int EVFLAG, int NOISE, int COND, class Tally>
+void PairSDPDMelt::pair_range(int iifrom, int iito, const LoopOut &out, LoopScratch &scr,
+                              Tally &&tally)
+{
+  using namespace SDPDMelt;
+  constexpr bool write_j_always = MODE == LOOP_HALF_ON;
+  constexpr bool write_j_local = MODE == LOOP_HALF_OFF;
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  double *const *const f = out.f;
+  double *const heat_out = out.heat;
+  double *const *const fnc_out = out.fnc;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+
+  const double kB = force->boltz;
+  const double inv_sqrt_dt = NOISE ? 1.0 / std::sqrt(update->dt) : 0.0;
+  const bigint step = update->ntimestep;
+  const uint32_t useed = uint32_t(seed);
+
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = DIM == 3 ? v[i][2] : 0.0;
+    const double di = numdens[i], Ti = temp[i];
+    const double Pi_d2 = press[i] / (di * di);
+    const double *const cutsqi = cutsq[itype];
+    const KernelCoeffs *const kerni = kern[itype];
+    const double *const acoefi = acoef[itype];
+    const double *const bcoefi = bcoef[itype];
+    const double *const kappai = kappa_ij[itype];
+    const double *const nperpi = noise_perp[itype];
+    const double *const npari = noise_par[itype];
+    const tagint tagi = tag[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, qi = 0.0;
+    double gxi = 0.0, gyi = 0.0, gzi = 0.0;    // non-conservative part of the force
+
+    // the neighbours inside the cutoff
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    scr.reserve(jnum);
+    int *const near = scr.j.data();
+    int n = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsqi[type[j]]) continue;
+      if (rsq == 0.0) coincident(i, j);
+      near[n++] = j;
+    }
+
+    // their random numbers: one Philox block (four words) per pair, then Box-Muller in batches
+    const double *g0 = nullptr, *g1 = nullptr, *g2 = nullptr, *g3 = nullptr;
+    if (NOISE) {
+      uint32_t *const w0 = scr.w[0].data(), *const w1 = scr.w[1].data();
+      uint32_t *const w2 = scr.w[2].data(), *const w3 = scr.w[3].data();
+      for (int k = 0; k < n; k++) {
+        uint32_t ctr[4], key[2];
+        pair_counter(useed, step, tagi, tag[near[k]], ctr, key);
+        const Philox4x32 r = philox4x32_10(ctr, key);
+        w0[k] = r.v[0];
+        w1[k] = r.v[1];
+        w2[k] = r.v[2];
+        w3[k] = r.v[3];
+      }
+      box_muller_batch(n, w0, w1, scr.g[0].data(), scr.g[1].data());
+      box_muller_batch(n, w2, w3, scr.g[2].data(), scr.g[3].data());
+      g0 = scr.g[0].data();
+      g1 = scr.g[1].data();
+      g2 = scr.g[2].data();
+      g3 = scr.g[3].data();
+    }
+
+    for (int k = 0; k < n; k++) {
+      const int j = near[k];
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double dz = DIM == 3 ? zi - x[j][2] : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double r = std::sqrt(rsq);
+      const double inv_r = 1.0 / r;
+      const double F = kernel_f<KERNEL>(r, kerni[jtype]);
+      const double dj = numdens[j], Tj = temp[j];
+      const double Fdd = F / (di * dj);
+      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
+      const double dvz = DIM == 3 ? vzi - v[j][2] : 0.0;
+      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+      const double ev = ex * dvx + ey * dvy + ez * dvz;
+      const double vv = dvx * dvx + dvy * dvy + dvz * dvz;
+
+      // conservative (eq. 4) and dissipative (eq. 5) forces
+      const double fcons = (Pi_d2 + press[j] / (dj * dj)) * F;
+      const double a = acoefi[jtype] * Fdd, b = bcoefi[jtype] * Fdd;
+      double gx = -a * dvx - b * ev * ex;
+      double gy = -a * dvy - b * ev * ey;
+      double gz = DIM == 3 ? -a * dvz - b * ev * ez : 0.0;
+
+      // heat received by each of i and j; qdiff is added to i and subtracted from j
+      double qsym = viscous_heating(a, b, vv, ev);
+      double qdiff = 0.0;
+      double kappa = 0.0;
+      if (COND) {
+        kappa = kappai[jtype];
+        qdiff = conduction_rate(kappa, Fdd, Ti, Tj);
+      }
+
+      if (NOISE) {
+        // xi = (g0, g1, g2) is antisymmetric (xi_ji = -xi_ij, the sign of the tag order), so
+        // that the pair seen from j (e_ji = -e_ij) gets exactly -F; g3 is the heat noise
+        // (the third normal, g2, in 2D)
+        const double sign = tagi < tag[j] ? 1.0 : -1.0;
+        const double amp = sign * std::sqrt(4.0 * kB * pair_theta(Ti, Tj) * Fdd) * inv_sqrt_dt;
+        const double xi3[3] = {g0[k], g1[k], DIM == 3 ? g2[k] : 0.0};
+        const double e[3] = {ex, ey, ez};
+        double fr[3];
+        random_force<DIM>(amp * nperpi[jtype], amp * npari[jtype], xi3, e, fr);
+        gx += fr[0];
+        gy += fr[1];
+        gz += fr[2];
+        // noise work; the Ito drift is booked per atom by fix sdpd/melt/nve (see kick())
+        qsym += -0.5 * (fr[0] * dvx + fr[1] * dvy + fr[2] * dvz);
+        if (COND) {
+          const double gh = DIM == 3 ? g3[k] : g2[k];
+          qdiff += sign * std::sqrt(heat_noise_C2(kB, kappa, Ti, Tj, Fdd)) * gh * inv_sqrt_dt;
+        }
+      }
+
+      const double fx = fcons * dx + gx, fy = fcons * dy + gy;
+      const double fz = DIM == 3 ? fcons * dz + gz : 0.0;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      gxi += gx;
+      gyi += gy;
+      gzi += gz;
+      qi += qsym + qdiff;
+      if (write_j_always || (write_j_local && j < nlocal)) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        if (DIM == 3) f[j][2] -= fz;
+        fnc_out[j][0] -= gx;
+        fnc_out[j][1] -= gy;
+        if (DIM == 3) fnc_out[j][2] -= gz;
+        heat_out[j] += qsym - qdiff;
+      }
+      if (EVFLAG) tally(i, j, fx, fy, fz, dx, dy, dz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    if (DIM == 3) f[i][2] += fzi;
+    heat_out[i] += qi;
+    fnc_out[i][0] += gxi;
+    fnc_out[i][1] += gyi;
+    if (DIM == 3) fnc_out[i][2] += gzi;
+  }
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
