@@ -45,7 +45,7 @@ FixSDPDMeltNVE::~FixSDPDMeltNVE()
 
 int FixSDPDMeltNVE::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 void FixSDPDMeltNVE::init()
@@ -149,6 +149,20 @@ void FixSDPDMeltNVE::final_integrate()
   kick(1.0 / 8.0);
 }
 
+// The force on each atom as the integrator sees it here (the pair's, and those of the fixes
+// before this one), kept for an exact continuation (restore_kick_state).
+void FixSDPDMeltNVE::post_force(int /*vflag*/)
+{
+  const double *const *const f = atom->f;
+  const int *const mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      kick_state[i][14] = f[i][0];
+      kick_state[i][15] = f[i][1];
+      kick_state[i][16] = f[i][2];
+    }
+}
+
 // Saved after every fix's final_integrate, so that the velocities other fixes set (a rigid body)
 // are the ones kept.
 void FixSDPDMeltNVE::end_of_step()
@@ -186,10 +200,11 @@ void FixSDPDMeltNVE::check_time_step()
    Velocity Verlet with velocity-dependent forces: the forces of step n were computed with the
    half-kicked velocities, so a set-up compute with the full-step velocities (a new run, or a
    run from a restart file) would change the trajectory.  The non-conservative forces, heat
-   rates and the x, v, S they belong to are kept per atom; when x, v and S are unchanged at
-   set-up, the set-up's non-conservative force is swapped for the kept one (f += G_kept - G_new,
-   which leaves the forces other fixes add in their set-up alone) and the kept heat rate is
-   used.  The conservative force depends on positions only (and on S for eos taylor).
+   rates, the force as this fix saw it (post_force) and the x, v, S they belong to are kept per
+   atom; when x, v and S are unchanged at set-up, the set-up's force is replaced by the kept one
+   and the kept heat rate and non-conservative force are used, so that the run goes on bitwise
+   as if it had not stopped (pair keyword reproducible makes the sums independent of the order
+   of atoms in memory, which a restart changes).
 ------------------------------------------------------------------------- */
 
 void FixSDPDMeltNVE::save_kick_state()
@@ -248,12 +263,13 @@ bool FixSDPDMeltNVE::restore_kick_state()
   MPI_Allreduce(&count, &all_count, 1, MPI_INT, MPI_SUM, world);
   if (!all_ok || all_count == 0) return false;
 
+  // the kept force replaces the set-up's force as it stands at this fix (the fixes after this
+  // one add theirs in their own set-up, as they did in the step that was kept)
   double *const *const f = atom->f;
-  const double *const *const g = pair->nonconservative_force();
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double *k = kick_state[i];
-    for (int d = 0; d < 3; d++) f[i][d] += k[4 + d] - g[i][d];
+    for (int d = 0; d < 3; d++) f[i][d] = k[14 + d];
     pair->restore_kick(i, k[7], k + 4);
   }
   if (comm->me == 0)

@@ -25,6 +25,7 @@ class FixSDPDMeltNVE : public Fix {
   FixSDPDMeltNVE(class LAMMPS *, int, char **);
   ~FixSDPDMeltNVE() override;
   int setmask() override;
+  void post_force(int) override;
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
@@ -50,9 +51,10 @@ class FixSDPDMeltNVE : public Fix {
   bool held(int i) const;
   double dtv, dtf, dth;
   bool fresh_compute;
-  // [0] timestep, [1] entropy, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v
+  // [0] timestep, [1] entropy, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v,
+  // [14-16] the force at post_force
   // ([2-3] unused)
-  static constexpr int NKICK = 14;
+  static constexpr int NKICK = 17;
   int nmax_kick;
   double **kick_state;
   void kick(double booking);

@@ -17,6 +17,7 @@
 #include "sdpd_eos.h"
 #include "sdpd_rigid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -211,31 +212,33 @@ void FixSDPDMeltPhase::setup(int /*vflag*/)
   } else if (body == BODY_RIGID) {
     // a new body from the particles (their velocities become its rigid motion), unless this
     // continues the last step and nothing (a velocity command) has changed the particles
-    const double P_kept[3] = {P[0], P[1], P[2]}, L_kept[3] = {L[0], L[1], L[2]};
     const bool continuing = body_valid && body_step == update->ntimestep;
-    body_from_particles(!continuing);
-    if (continuing) {
+    if (!continuing) {
+      body_from_particles(true);
+    } else {
+      double Pp[3], Lp[3], xcm[3], V[3], omega[3], r2 = 0.0;
+      body_state_from_particles(Pp, Lp, xcm, V, omega, &r2);
       double dP = 0.0, dL = 0.0, nP = 0.0, nL = 0.0;
       for (int k = 0; k < 3; k++) {
-        dP += (P[k] - P_kept[k]) * (P[k] - P_kept[k]);
-        dL += (L[k] - L_kept[k]) * (L[k] - L_kept[k]);
-        nP += P_kept[k] * P_kept[k];
-        nL += L_kept[k] * L_kept[k];
+        dP += (Pp[k] - P[k]) * (Pp[k] - P[k]);
+        dL += (Lp[k] - L[k]) * (Lp[k] - L[k]);
+        nP += P[k] * P[k];
+        nL += L[k] * L[k];
       }
-      // round-off of the sums only: keep the exact state of the last step
-      if (dP <= 1e-20 * nP + 1e-300 && dL <= 1e-20 * nL + 1e-300) {
-        for (int k = 0; k < 3; k++) {
-          P[k] = P_kept[k];
-          L[k] = L_kept[k];
-        }
-      } else {
-        body_from_particles(true);
-      }
+      // round-off of the sums only (1e-10 of the momenta; the scale of L includes R |P|, R the
+      // radius of gyration, since a body that does not spin has L at round-off): keep the exact
+      // state of the last step (P, L and the reference point of the sums); else the particles
+      // were changed (a velocity command): a new body from them
+      const bool same = dP <= 1e-20 * nP + 1e-300 && dL <= 1e-20 * (nL + r2 * nP) + 1e-300;
+      if (!same) body_from_particles(true);
     }
   }
 }
 
 // Sums over the owned solid atoms of the group (see the layout at the top), summed over ranks.
+// Each rank sums its atoms in the order of their tags, so that the body's motion does not depend
+// on the order of atoms in memory (which restarts, sorting and migration change): with pair
+// keyword reproducible, a resumed run stays bitwise on the uninterrupted one.
 void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
 {
   double local[NSUMS];
@@ -244,8 +247,12 @@ void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
   const double *const *const v = atom->v;
   const double *const *const f = atom->f;
   const imageint *const image = atom->image;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!holds(i)) continue;
+  const tagint *const tag = atom->tag;
+  tag_order.clear();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (holds(i)) tag_order.push_back(i);
+  std::sort(tag_order.begin(), tag_order.end(), [tag](int a, int b) { return tag[a] < tag[b]; });
+  for (const int i : tag_order) {
     const double m = pair->particle_mass(i);
     double xu[3], r[3], c[3];
     domain->unmap(x[i], image[i], xu);
@@ -271,27 +278,37 @@ void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
 // melting (the others then already move rigidly: their velocities are left alone).
 void FixSDPDMeltPhase::body_from_particles(bool set_velocities)
 {
+  double xcm[3], V[3], omega[3];
+  body_valid = true;
+  body_step = update->ntimestep;
+  if (!body_state_from_particles(P, L, xcm, V, omega)) return;
+  if (set_velocities) set_body_velocities(V, omega, xcm);
+  for (int k = 0; k < 3; k++) x_ref[k] = xcm[k];
+}
+
+// The body's momentum, angular momentum about its centre of mass, centre, velocity and angular
+// velocity from its particles (false, and zero momenta, if it has no mass).
+bool FixSDPDMeltPhase::body_state_from_particles(double *Pb, double *Lb, double *xcm, double *V,
+                                                 double *omega, double *gyration2)
+{
   double sums[NSUMS], d[3], I[3][3];
   body_moments(sums, false);
   const double M = sums[0];
-  body_valid = true;
-  body_step = update->ntimestep;
   if (!(M > 0.0)) {
-    P[0] = P[1] = P[2] = L[0] = L[1] = L[2] = 0.0;
-    return;
+    Pb[0] = Pb[1] = Pb[2] = Lb[0] = Lb[1] = Lb[2] = 0.0;
+    return false;
   }
   body_inertia(sums, d, I);
+  if (gyration2) *gyration2 = 0.5 * (I[0][0] + I[1][1] + I[2][2]) / M;    // sum m r^2 / M
   double Pd[3], cdP[3];
-  for (int k = 0; k < 3; k++) P[k] = Pd[k] = sums[SUM_P + k];
+  for (int k = 0; k < 3; k++) Pb[k] = Pd[k] = sums[SUM_P + k];
   cross(d, Pd, cdP);
-  for (int k = 0; k < 3; k++) L[k] = sums[SUM_L + k] - cdP[k];    // about the centre of mass
-  double xcm[3];
+  for (int k = 0; k < 3; k++) Lb[k] = sums[SUM_L + k] - cdP[k];    // about the centre of mass
   for (int k = 0; k < 3; k++) xcm[k] = x_ref[k] + d[k];
-  double V[3] = {P[0] / M, P[1] / M, P[2] / M}, omega[3];
-  angular_velocity(I, L, omega);
+  for (int k = 0; k < 3; k++) V[k] = Pb[k] / M;
+  angular_velocity(I, Lb, omega);
   if (domain->dimension == 2) V[2] = omega[0] = omega[1] = 0.0;
-  if (set_velocities) set_body_velocities(V, omega, xcm);
-  for (int k = 0; k < 3; k++) x_ref[k] = xcm[k];
+  return true;
 }
 
 void FixSDPDMeltPhase::set_body_velocities(const double *V, const double *omega, const double *xcm)

@@ -19,6 +19,8 @@ FixStyle(sdpd/melt/phase,FixSDPDMeltPhase);
 #include "atom.h"
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixSDPDMeltPhase : public Fix {
@@ -63,7 +65,10 @@ class FixSDPDMeltPhase : public Fix {
   bigint body_step;
   bool body_valid;
 
+  std::vector<int> tag_order;    // scratch of body_moments()
   void body_moments(double *sums, bool with_forces);
+  bool body_state_from_particles(double *Pb, double *Lb, double *xcm, double *V, double *omega,
+                                 double *gyration2 = nullptr);
   void body_from_particles(bool set_velocities);
   bool half_kick(double *xcm, double *V, double *omega);
   void set_body_velocities(const double *V, const double *omega, const double *xcm);

@@ -244,11 +244,10 @@ def test_melted_fraction_history_same_on_1_and_2_ranks(scene_runs: dict[int, Pat
 
 def test_ice_block_restart_keeps_phase_and_body(tmp_path: Path) -> None:
     # 0.5 s + restart + 0.2 s against 0.7 s straight: the restart keeps types, entropy, the
-    # body's momentum and the fixes' tallies.  Measured: positions agree to 2e-16 m (not
-    # bitwise: the neighbour lists are rebuilt in another order at set-up, and the film flow
-    # amplifies round-off by ~1e8 over the next 0.3 s, so the test stops at 0.2 s).
-    straight = _scene(tmp_path, "straight", 2, time=0.7)
-    first = _scene(tmp_path, "first", 2, time=0.5)
+    # body's momentum and the fixes' tallies.  With reproducible yes (sums in tag order, the
+    # body's sums too) the continuation is bitwise.
+    straight = _scene(tmp_path, "straight", 2, time=0.7, reproducible="yes")
+    first = _scene(tmp_path, "first", 2, time=0.5, reproducible="yes")
     second = tmp_path / "second"
     second.mkdir()
     res = run(DECKS / "ice_continue.lmp", np=2, workdir=second,
@@ -258,10 +257,8 @@ def test_ice_block_restart_keeps_phase_and_body(tmp_path: Path) -> None:
     a = read_dump(straight / "ice.dump")[-1][1]
     b = read_dump(second / "final.dump")[-1][1]
     assert np.array_equal(a["type"], b["type"])
-    for col in ("x", "y"):
-        assert np.abs(a[col] - b[col]).max() < 1e-13, col    # metres; dx = 2.5e-4
-    scale = np.abs(a["entropy"]).max()
-    assert np.abs(a["entropy"] - b["entropy"]).max() < 1e-12 * scale
+    for col in ("x", "y", "vx", "vy", "entropy"):
+        assert np.array_equal(a[col], b[col]), (col, np.abs(a[col] - b[col]).max())
     ta, tb = thermo(straight / "log.ice-block"), thermo(res.log_path)
     # the example prints 10 digits
     assert tb["v_heatin"][-1] == pytest.approx(ta["v_heatin"][-1], rel=1e-9)

@@ -1,0 +1,101 @@
+"""Nothing lost: a run killed with kill -9 and resumed from its last restart file ends bitwise in
+the state of the uninterrupted run (2 ranks), and atoms that migrate between ranks keep their
+state (4 ranks)."""
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from conftest import DECKS, RunDeck, last_frame
+from sdpdmelt.runner import build_command
+
+COLUMNS = ("xu", "yu", "zu", "vx", "vy", "vz", "c_st[1]")
+
+
+def _last_step(log: Path) -> int:
+    """The last thermo step written to a LAMMPS log (0 if none yet)."""
+    if not log.exists():
+        return 0
+    steps = re.findall(r"^\s*(\d+)\s+\S", log.read_text(errors="replace"), flags=re.M)
+    return int(steps[-1]) if steps else 0
+
+
+def test_kill9_resume_is_bitwise_on_two_ranks(run_deck: RunDeck, tmp_path: Path) -> None:
+    nsteps, every = 3000, 500
+    common = dict(noise="yes", nsteps=nsteps, reproducible="yes", restart_every=every)
+    ref = run_deck("box.lmp", np=2, name="straight", **common)
+
+    # the same run, killed with SIGKILL of mpirun after it wrote a restart file (it is asked
+    # for many more steps, so that it cannot finish first; the steps it makes are the same)
+    work = tmp_path / "killed"
+    work.mkdir()
+    log = work / "log.lammps"
+    long_run = {**common, "nsteps": 100 * nsteps}
+    cmd = build_command(DECKS / "box.lmp", log, np=2,
+                        variables={k: str(v) for k, v in long_run.items()})
+    proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        # thermo output is flushed every 10 steps; a thermo line after step `every` means that
+        # restart file is complete (LAMMPS writes restarts before thermo output)
+        while _last_step(log) < every + 20 and proc.poll() is None:
+            assert time.monotonic() < deadline, "the run did not reach its first restart"
+            time.sleep(0.02)
+        assert proc.poll() is None, "the run stopped before it was killed"
+        os.kill(proc.pid, signal.SIGKILL)    # kill -9 of mpirun itself
+        proc.wait(timeout=60)
+    finally:
+        try:    # and of any rank it left behind
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    killed_at = _last_step(log)
+    assert proc.returncode == -signal.SIGKILL
+    assert "Loop time" not in log.read_text(errors="replace")
+    complete = [int(p.name.split(".")[1]) for p in work.glob("box.*.restart")]
+    # the last restart file that is complete and leaves steps to run before `nsteps`
+    last = max(s for s in complete if s + 20 <= killed_at and s < nsteps)
+
+    run_deck("restart_continue.lmp", np=2, name="killed", restart=f"box.{last}.restart",
+             nsteps=nsteps - last, restart_every=every, out="resumed.dump")
+    a = last_frame(ref.log_path.parent / "final.dump")
+    b = last_frame(work / "resumed.dump")
+    np.testing.assert_array_equal(a["id"], b["id"])
+    for col in COLUMNS:
+        # bitwise: the random numbers are keyed by (seed, step, tags), the sums run in tag order
+        # (reproducible yes) and the integrator's kept forces and heat rates are restored
+        assert np.array_equal(a[col], b[col]), (col, np.abs(a[col] - b[col]).max())
+    # the run really evolved in between (noise and conduction change the entropy)
+    assert np.abs(b["c_st[1]"]).max() > 0
+
+
+def test_migrating_atoms_keep_their_state_on_four_ranks(run_deck: RunDeck) -> None:
+    one = last_frame(run_deck("migrate.lmp", np=1, name="np1").log_path.parent / "final.dump")
+    res = run_deck("migrate.lmp", np=4, name="np4")
+    four = last_frame(res.log_path.parent / "final.dump")
+    start = last_frame(res.log_path.parent / "initial.dump")
+    np.testing.assert_array_equal(one["id"], four["id"])
+    # the types (materials) stay with their atoms
+    np.testing.assert_array_equal(start["type"], four["type"])
+    np.testing.assert_array_equal(one["type"], four["type"])
+    assert set(np.unique(four["type"])) == {1, 2}
+    # every atom drifted 0.4 m/s * 2e-5 s = 8 um in x: more than the 4 um width of a sub-domain
+    # of the 2x2x1 grid, so every atom changed rank at least once
+    drift = four["xu"] - start["xu"]
+    assert np.all(np.abs(drift) > 4e-6), np.abs(drift).min()
+    # The same trajectory on 1 and 4 ranks: only the summation order differs, and 1000 noisy
+    # steps amplify round-off (1e-16) by at most ~1e4 here; a lost entropy, type or kick state
+    # would differ at order 1.
+    for col in COLUMNS + ("c_st[2]",):
+        scale = np.abs(one[col]).max()
+        assert np.abs(one[col] - four[col]).max() <= 1e-9 * scale, col
+    # the compared field is not trivial: the 330 K half has not yet shared all its heat (the
+    # diffusion time L^2 / alpha = 6e-5 s is three times the run)
+    assert four["c_st[2]"].std() > 0.1
