@@ -1,0 +1,78 @@
+"""The benchmark suite (bench/run.py): one tiny row end to end, and its log parser."""
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import common  # noqa: E402
+
+# A LAMMPS log in the shape RHEO writes (a half and a full list; 'Total # of neighbors' counts
+# the full one) with an unstable last thermo row.
+LOG = """LAMMPS (4 Feb 2025)
+  (1) pair rheo, perpetual
+  (2) fix rheo, perpetual
+   Step          Temp          Press
+         0   300            1.5
+        10   -nan           inf
+Loop time of 0.5 on 1 procs for 10 steps with 100 atoms
+
+98.0% CPU use with 1 MPI tasks x 1 OpenMP threads
+
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 0.25       | 0.25       | 0.25       |   0.0 | 50.00
+Neighs:           1500 ave        1500 max        1500 min
+FullNghs:         3000 ave        3000 max        3000 min
+Total # of neighbors = 3000
+Ave neighs/atom = 30
+Neighbor list builds = 0
+"""
+
+
+def test_parse_log_snippet() -> None:
+    res = common.parse_log(LOG, steps=10)
+    assert res["loop_s"] == 0.5 and res["pair_s"] == 0.25
+    assert res["natoms"] == 100 and res["nprocs"] == 1 and res["omp_threads"] == 1
+    assert res["neighbors"] == 3000 and res["neighs_ave"] == 1500 and res["fullnghs_ave"] == 3000
+    assert res["pair_styles"] == ["rheo"]
+    assert res["lammps_version"] == "4 Feb 2025"
+    # the "-nan inf" row is flagged: the bench refuses such a run as unstable
+    assert res["nonfinite"] == ["10 -nan inf"]
+    assert math.isnan(res["final_temp"])
+    with pytest.raises(RuntimeError, match="expected 20"):
+        common.parse_log(LOG, steps=20)
+    # a finite log has no non-finite rows ("info" or "inference" in text are not values)
+    assert common.nonfinite_thermo(LOG.replace("-nan           inf", "299 1.4")) == []
+
+
+def test_row1_tiny(tmp_path: Path) -> None:
+    """Row 1 with 343 particles and 2 timed steps: all three styles run, parse and agree on
+    the neighbour list (about 3 s)."""
+    out = tmp_path / "bench"
+    proc = subprocess.run([sys.executable, str(ROOT / "bench" / "run.py"), "--tiny", "--rows",
+                           "1", "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    data = json.loads((out / "bench.json").read_text())
+    meta, row = data["meta"], data["rows"]["1"]
+    assert meta["machine"]["cores"] >= 1 and meta["lammps_version"] != "unknown"
+    assert row["status"] == "ok" and row["neighbours_match"] is True
+    keys = [c["key"] for c in row["cases"]]
+    assert keys == ["melt_full", "melt_nonoise", "taitwater"]
+    for c in row["cases"]:
+        assert c["natoms"] == 7 ** 3 and c["steps"] == 2
+        for k in ("loop_s", "pair_s", "katom_step_s", "ns_per_pair", "us_per_atom_step",
+                  "ratio_to_baseline", "peak_rss_kib"):
+            assert math.isfinite(c[k]) and c[k] > 0, (c["key"], k, c[k])
+        # 7^3 periodic lattice, h + skin = 3.3 dx: 73 listed pairs per atom (half list)
+        assert c["pairs_per_atom"] == pytest.approx(73.0)
+    base = next(c for c in row["cases"] if c["baseline"])
+    assert base["key"] == "taitwater" and base["ratio_to_baseline"] == 1.0
+    md = (out / "bench.md").read_text()
+    assert "## Row 1" in md and "katom-step/s" in md
