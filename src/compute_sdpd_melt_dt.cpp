@@ -5,11 +5,16 @@
 #include "compute_sdpd_melt_dt.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "pair_sdpd_melt.h"
+#include "sdpd_kernels.h"
+#include "sdpd_limits.h"
 #include "update.h"
 
+#include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -47,5 +52,51 @@ double ComputeSDPDMeltDt::compute_scalar()
 void ComputeSDPDMeltDt::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  pair->time_step_limits(groupbit, vector);
+  sdpd_melt_time_step_limits(lmp, pair, groupbit, vector);
+}
+
+void LAMMPS_NS::sdpd_melt_time_step_limits(LAMMPS *lmp, const PairSDPDMelt *pair, int groupbit,
+                                           double *limits)
+{
+  Atom *atom = lmp->atom;
+  const double *const *const v = atom->v;
+  const double *const *const f = atom->f;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int ntypes = atom->ntypes;
+  // the number density of an atom alone: its kernel's self term (the state of the last compute)
+  std::vector<double> alone(ntypes + 1, 0.0);
+  for (int t = 1; t <= ntypes; t++)
+    if (pair->has_material(t))
+      alone[t] = SDPDMelt::kernel_coeffs(pair->kernel_kind(), lmp->domain->dimension,
+                                         pair->cutoff(t, t)).wcoef;
+  const double *const numdens = pair->has_state() ? pair->number_density() : nullptr;
+
+  double extremes[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !pair->has_material(type[i])) continue;
+    const double va = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    extremes[0] = MAX(extremes[0], va);
+    const double fa = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]);
+    extremes[1] = MAX(extremes[1], fa * lmp->force->ftm2v / pair->particle_mass(i));
+  }
+  MPI_Allreduce(extremes, all, 2, MPI_DOUBLE, MPI_MAX, lmp->world);
+  double local[4] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, global[4];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !pair->has_material(type[i])) continue;
+    const double h = 0.5 * pair->cutoff(type[i], type[i]);
+    local[3] = MIN(local[3], SDPDMelt::force_limit(h, all[1]));
+    if (numdens && !(numdens[i] > alone[type[i]] * (1.0 + 1e-9))) continue;    // isolated
+    const SDPDMelt::Material &m = pair->material(type[i]);
+    local[0] = MIN(local[0], SDPDMelt::sound_limit(h, m.c, all[0]));
+    local[1] = MIN(local[1], SDPDMelt::viscous_limit(h, m.eta, m.rho0));
+    local[2] = MIN(local[2], SDPDMelt::thermal_limit(h, m.rho0, m.cv, m.kappa));
+  }
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MIN, lmp->world);
+  limits[4] = HUGE_VAL;
+  for (int k = 0; k < 4; k++) {
+    limits[k] = global[k];
+    limits[4] = MIN(limits[4], global[k]);
+  }
 }

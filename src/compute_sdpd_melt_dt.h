@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    sdpd-melt: compute sdpd/melt/dt, the stable time-step limits (sdpd_limits.h) of the group's
    atoms: vector [1] sound, [2] viscous, [3] thermal, [4] force, [5] the smallest, scalar: the
-   smallest (time units).
+   smallest (time units).  Atoms without a neighbour inside their kernel support do not count
+   for the sound, viscous and thermal limits (sdpd_melt_time_step_limits).
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -16,6 +17,16 @@ ComputeStyle(sdpd/melt/dt,ComputeSDPDMeltDt);
 #include "compute.h"
 
 namespace LAMMPS_NS {
+
+// Collective: the stable time-step limits (sdpd_limits.h) of a group's atoms that have an
+// sdpd/melt material: [0] sound, [1] viscous, [2] thermal, [3] force, [4] the smallest
+// (HUGE_VAL: no limit).  Per atom its own material and kernel (h = half the support); the
+// largest speed and acceleration of the group.  The sound, viscous and thermal limits count
+// only atoms that have a neighbour inside their support (number density above the kernel's
+// self term): an isolated atom has no pressure, friction or conduction to integrate.  Used by
+// compute sdpd/melt/dt, fix sdpd/melt/nve and fix sdpd/melt/dt/reset.
+void sdpd_melt_time_step_limits(class LAMMPS *lmp, const class PairSDPDMelt *pair, int groupbit,
+                                double *limits);
 
 class ComputeSDPDMeltDt : public Compute {
  public:

@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute_sdpd_melt_dt.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_sdpd_melt_phase.h"
@@ -18,15 +19,61 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+// Default hard bounds: the run stops when the time step exceeds a stable limit by more than
+// this factor.  Measured blow-up (doc/stability.rst): sound 8x (our tiny-sound-speed decks run
+// at 3.2x), viscous 2x (3D with noise; 2.5x in 2D), thermal 3.25x; the force limit follows the
+// sound limit.
+static constexpr double HARD_DEFAULT[4] = {5.0, 1.5, 2.0, 5.0};
+static const char *const LIMIT_NAMES[4] = {"sound", "viscous", "thermal", "force"};
+
 FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true), nmax_kick(0), kick_state(nullptr)
+    Fix(lmp, narg, arg), pair(nullptr), dtv(0.0), dtf(0.0), dth(0.0), fresh_compute(true),
+    nmax_kick(0), kick_state(nullptr), dtcheck(DTCHECK_ERROR),
+    hard{HARD_DEFAULT[0], HARD_DEFAULT[1], HARD_DEFAULT[2], HARD_DEFAULT[3]}, min_support(0.0),
+    check_every(100), nancheck(true), warned{false, false, false, false}, last_limit(HUGE_VAL),
+    adaptive(false), dt_last_kick(0.0)
 {
-  if (narg != 3)
-    error->all(FLERR, "fix {} takes no arguments after the style (got {})", style, narg - 3);
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string kw = arg[iarg];
+    int which = -1;    // hard/<limit>: one limit's factor
+    for (int k = 0; k < 4; k++)
+      if (kw == std::string("hard/") + LIMIT_NAMES[k]) which = k;
+    if (kw != "dtcheck" && kw != "hard" && which < 0 && kw != "every" && kw != "nancheck")
+      error->all(FLERR,
+                 "fix {}: unknown keyword {} (accepted: dtcheck, hard, hard/sound, "
+                 "hard/viscous, hard/thermal, hard/force, every, nancheck)",
+                 style, kw);
+    if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword {} needs a value", style, kw);
+    const std::string val = arg[iarg + 1];
+    if (kw == "dtcheck") {
+      if (val == "error")
+        dtcheck = DTCHECK_ERROR;
+      else if (val == "warn")
+        dtcheck = DTCHECK_WARN;
+      else if (val == "no")
+        dtcheck = DTCHECK_NO;
+      else
+        error->all(FLERR, "fix {}: dtcheck must be error, warn or no (got {})", style, val);
+    } else if (kw == "hard" || which >= 0) {
+      const double factor = utils::numeric(FLERR, val, false, lmp);
+      if (!(factor >= 1.0) || !std::isfinite(factor))
+        error->all(FLERR, "fix {}: {} must be a finite factor >= 1 (got {})", style, kw, val);
+      for (int k = 0; k < 4; k++)
+        if (which < 0 || which == k) hard[k] = factor;
+    } else if (kw == "every") {
+      check_every = utils::inumeric(FLERR, val, false, lmp);
+      if (check_every < 0)
+        error->all(FLERR, "fix {}: every must be >= 0 steps (0: set-up only; got {})", style,
+                   val);
+    } else {
+      nancheck = utils::logical(FLERR, val, false, lmp) == 1;
+    }
+  }
   dynamic_group_allow = 1;
   time_integrate = 1;
   restart_peratom = 1;
@@ -62,6 +109,10 @@ void FixSDPDMeltNVE::init()
   bodies.clear();
   for (auto *fix : modify->get_fix_by_style("^sdpd/melt/phase"))
     bodies.push_back(dynamic_cast<FixSDPDMeltPhase *>(fix));
+  adaptive = !modify->get_fix_by_style("^sdpd/melt/dt/reset").empty();
+  min_support = HUGE_VAL;
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (pair->has_material(t)) min_support = MIN(min_support, pair->cutoff(t, t));
   reset_dt();
 }
 
@@ -129,7 +180,9 @@ void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
 {
   if (!pair->has_state())
     error->one(FLERR, "fix {}: pair sdpd/melt has not computed a state yet", style);
-  kick(fresh_compute ? 1.0 / 8.0 : 3.0 / 8.0);
+  // after a compute the pair saw the velocities before the kick: 1/8; in the next kick 3/8, or
+  // (2 dt_last + dt) / (8 dt) when the time step changed in between (fix sdpd/melt/dt/reset)
+  kick(fresh_compute ? 1.0 / 8.0 : (2.0 * dt_last_kick / dtv + 1.0) / 8.0);
   fresh_compute = false;
   double *const *const x = atom->x;
   const double *const *const v = atom->v;
@@ -147,13 +200,17 @@ void FixSDPDMeltNVE::initial_integrate(int /*vflag*/)
 void FixSDPDMeltNVE::final_integrate()
 {
   kick(1.0 / 8.0);
+  dt_last_kick = dtv;
 }
 
 // Saved after every fix's final_integrate, so that the velocities other fixes set (a rigid body)
 // are the ones kept.
 void FixSDPDMeltNVE::end_of_step()
 {
+  if (nancheck) check_finite();
   save_kick_state();
+  if (dtcheck != DTCHECK_NO && check_every > 0 && update->ntimestep % check_every == 0)
+    check_time_step(false);
 }
 
 // After the set-up compute the velocities are those the pair saw, unless the state of the last
@@ -161,25 +218,132 @@ void FixSDPDMeltNVE::end_of_step()
 void FixSDPDMeltNVE::setup(int /*vflag*/)
 {
   fresh_compute = !restore_kick_state();
-  check_time_step();
+  if (fresh_compute) dt_last_kick = update->dt;
+  if (nancheck) check_finite();
+  for (bool &w : warned) w = false;
+  // with fix sdpd/melt/dt/reset the time step is set by that fix (in its own set-up)
+  if (dtcheck != DTCHECK_NO && !adaptive) check_time_step(true);
 }
 
-// The time step against the stable limits at set-up (physics.md section 5): a warning above a
-// limit, naming it and the suggested time step.  (Decks that stop all motion with a tiny sound
-// speed run stably above the sound limit, so there is no hard error yet.)
-void FixSDPDMeltNVE::check_time_step()
+/* ----------------------------------------------------------------------
+   The time step against the stable limits (physics.md section 5), at set-up and every
+   check_every steps.  Above a limit: a warning naming it and the suggested time step (at set-up
+   for every limit exceeded, later once per limit and run; none with an adaptive time step).
+   Above hard times a limit (dtcheck error): an error.  Decks that stop all motion with a tiny
+   sound speed run stably at about 3x the sound limit, hence a hard factor above that.
+------------------------------------------------------------------------- */
+
+void FixSDPDMeltNVE::check_time_step(bool at_setup)
 {
-  static const char *const names[4] = {"sound", "viscous", "thermal", "force"};
+  const char *const *names = LIMIT_NAMES;
   double limits[5];
-  pair->time_step_limits(groupbit, limits);
+  sdpd_melt_time_step_limits(lmp, pair, groupbit, limits);
+  last_limit = limits[4];
   const double dt = update->dt;
-  if (comm->me != 0) return;
-  for (int k = 0; k < 4; k++)
-    if (dt > limits[k])
+  for (int k = 0; k < 4; k++) {
+    if (!(dt > limits[k])) continue;
+    // (a run 0 integrates nothing: warnings only)
+    if (dtcheck == DTCHECK_ERROR && dt > hard[k] * limits[k] && update->nsteps > 0)
+      error->all(FLERR,
+                 "fix {}: timestep {} exceeds the {} limit {:.6g} by a factor {:.3g} at step {}, "
+                 "more than the hard bound {}: the run would be unstable; use timestep <= "
+                 "{:.6g} (see compute sdpd/melt/dt), or fix sdpd/melt/dt/reset (keywords "
+                 "hard/{} and dtcheck of fix {} change the bound)",
+                 style, dt, names[k], limits[k], dt / limits[k], update->ntimestep, hard[k],
+                 limits[4], names[k], style);
+    if (comm->me != 0 || adaptive || (!at_setup && warned[k])) continue;
+    warned[k] = true;
+    if (at_setup)
       error->warning(FLERR,
                      "fix {}: timestep {} exceeds the {} limit {:.6g}; suggested timestep <= "
                      "{:.6g} (see compute sdpd/melt/dt)",
                      style, dt, names[k], limits[k], limits[4]);
+    else
+      error->warning(FLERR,
+                     "fix {}: timestep {} exceeds the {} limit {:.6g} at step {}; suggested "
+                     "timestep <= {:.6g} (see compute sdpd/melt/dt)",
+                     style, dt, names[k], limits[k], update->ntimestep, limits[4]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   NaN/Inf scan of the owned atoms of the group: x, v, f, entropy and the pair's temperature,
+   pressure and number density.  0 * q is 0 for a finite q and NaN for NaN or Inf, so one sum
+   without branches on the values finds any; only then a second pass names the atom.
+------------------------------------------------------------------------- */
+
+void FixSDPDMeltNVE::check_finite()
+{
+  const double *const *const x = atom->x;
+  const double *const *const v = atom->v;
+  const double *const *const f = atom->f;
+  const double *const S = pair->entropy();
+  const double *const T = pair->temperature();
+  const double *const P = pair->pressure();
+  const double *const n = pair->number_density();
+  const int *const mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double acc = 0.0, vmax2 = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    acc += 0.0 * (x[i][0] + x[i][1] + x[i][2]) + 0.0 * (v[i][0] + v[i][1] + v[i][2]) +
+        0.0 * (f[i][0] + f[i][1] + f[i][2]) + 0.0 * (S[i] + T[i] + P[i] + n[i]);
+    vmax2 = MAX(vmax2, v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+  }
+  if (acc != 0.0) {
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) report_nonfinite(i);    // returns only if atom i is finite
+    report_nonfinite(-1);
+  }
+  // an atom that drifts further than a kernel support in one step skips its neighbours (and
+  // is lost by the neighbour lists soon after): name it instead of "Lost atoms"
+  const double dt = update->dt;
+  if (dtcheck == DTCHECK_NO || !(vmax2 * dt * dt > min_support * min_support)) return;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || (!bodies.empty() && held(i))) continue;
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double support = pair->cutoff(atom->type[i], atom->type[i]);
+    if (speed * dt > support)
+      error->one(FLERR,
+                 "fix {}: atom {} would move {:.6g} in one step at step {} (speed {:.6g}, "
+                 "timestep {}), more than its kernel support {:.6g}: the integration is "
+                 "unstable; check the timestep against the stable limits of compute "
+                 "sdpd/melt/dt{}",
+                 style, atom->tag[i], speed * dt, update->ntimestep, speed, dt, support,
+                 last_limit < HUGE_VAL
+                     ? fmt::format(" (smallest limit {:.6g} at the last check)", last_limit)
+                     : std::string());
+  }
+}
+
+void FixSDPDMeltNVE::report_nonfinite(int i)
+{
+  if (i < 0) error->one(FLERR, "fix {}: non-finite sum of finite values", style);
+  const double *vec[3] = {atom->x[i], atom->v[i], atom->f[i]};
+  static const char *const vec_names[3] = {"position", "velocity", "force"};
+  const double scalars[4] = {pair->entropy()[i], pair->temperature()[i], pair->pressure()[i],
+                             pair->number_density()[i]};
+  static const char *const scalar_names[4] = {"entropy", "temperature", "pressure",
+                                              "number density"};
+  std::string what, value;
+  for (int q = 0; q < 3 && what.empty(); q++)
+    if (!std::isfinite(vec[q][0]) || !std::isfinite(vec[q][1]) || !std::isfinite(vec[q][2])) {
+      what = vec_names[q];
+      value = fmt::format("{}, {}, {}", vec[q][0], vec[q][1], vec[q][2]);
+    }
+  for (int q = 0; q < 4 && what.empty(); q++)
+    if (!std::isfinite(scalars[q])) {
+      what = scalar_names[q];
+      value = fmt::format("{}", scalars[q]);
+    }
+  if (what.empty()) return;
+  const std::string limit = last_limit < HUGE_VAL
+      ? fmt::format(" (smallest limit {:.6g} at the last check)", last_limit)
+      : std::string();
+  error->one(FLERR,
+             "fix {}: atom {} has a non-finite {} ({}) at step {}: the integration is unstable; "
+             "check timestep {} against the stable limits of compute sdpd/melt/dt{}",
+             style, atom->tag[i], what, value, update->ntimestep, update->dt, limit);
 }
 
 /* ----------------------------------------------------------------------
@@ -209,7 +373,8 @@ void FixSDPDMeltNVE::save_kick_state()
     }
     k[0] = step;
     k[1] = S[i];
-    k[2] = k[3] = 0.0;
+    k[2] = dt_last_kick;
+    k[3] = 0.0;
     for (int d = 0; d < 3; d++) {
       k[4 + d] = g[i][d];
       k[8 + d] = x[i][d];
@@ -250,12 +415,17 @@ bool FixSDPDMeltNVE::restore_kick_state()
 
   double *const *const f = atom->f;
   const double *const *const g = pair->nonconservative_force();
+  double dt_saved = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double *k = kick_state[i];
+    dt_saved = MAX(dt_saved, k[2]);
     for (int d = 0; d < 3; d++) f[i][d] += k[4 + d] - g[i][d];
     pair->restore_kick(i, k[7], k + 4);
   }
+  // the time step of the kick that was saved (0 in restart files of older versions)
+  MPI_Allreduce(&dt_saved, &dt_last_kick, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (dt_last_kick <= 0.0) dt_last_kick = update->dt;
   if (comm->me == 0)
     utils::logmesg(lmp, "fix {}: continuing with the forces and heat rates of step {}\n", style,
                    update->ntimestep);

@@ -51,14 +51,27 @@ class FixSDPDMeltNVE : public Fix {
   double dtv, dtf, dth;
   bool fresh_compute;
   // [0] timestep, [1] entropy, [4-6] non-conservative force, [7] heat rate, [8-10] x, [11-13] v
-  // ([2-3] unused)
+  // [2] time step of that step's last kick ([3] unused)
   static constexpr int NKICK = 14;
   int nmax_kick;
   double **kick_state;
   void kick(double booking);
   void save_kick_state();
   bool restore_kick_state();
-  void check_time_step();
+  // time-step check (physics.md section 5): mode, hard factor, interval; NaN/Inf scan
+  enum { DTCHECK_NO, DTCHECK_WARN, DTCHECK_ERROR };
+  int dtcheck;
+  double hard[4];          // per limit: sound, viscous, thermal, force
+  double min_support;      // smallest kernel support of the materials (displacement check)
+  int check_every;
+  bool nancheck;
+  bool warned[4];          // a limit already warned about in this run
+  double last_limit;       // smallest limit of the last check (for the NaN message)
+  bool adaptive;           // a fix sdpd/melt/dt/reset sets the time step
+  double dt_last_kick;     // time step of the last final_integrate (for the booking)
+  void check_time_step(bool at_setup);
+  void check_finite();
+  void report_nonfinite(int i);    // an error if atom i (or i < 0) is not finite
 };
 
 }    // namespace LAMMPS_NS

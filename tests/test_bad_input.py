@@ -85,7 +85,7 @@ CASES = [
     ([GOOD_STYLE, GOOD_COEFF + " viscosity 3"], ["unknown keyword 'viscosity'"]),
     ([GOOD_STYLE, GOOD_COEFF + " eta"], ["keyword 'eta' needs a value"]),
     ([GOOD_STYLE, GOOD_COEFF, "run 1"], ["needs fix sdpd/melt/nve"]),
-    ([GOOD_STYLE, GOOD_COEFF, "fix 1 all sdpd/melt/nve extra"], ["takes no arguments"]),
+    ([GOOD_STYLE, GOOD_COEFF, "fix 1 all sdpd/melt/nve extra"], ["unknown keyword extra"]),
     (["pair_style lj/cut 2.5e-6", "pair_coeff * * 1 1", "fix 1 all sdpd/melt/nve", "run 1"],
      ["needs pair_style sdpd/melt"]),
     ([GOOD_STYLE, GOOD_COEFF, "sdpd/melt/temperature all -4"], ["T = -4", "must be > 0"]),
