@@ -167,6 +167,13 @@ void FixSDPDMeltNVE::kick(double booking)
       v[i][2] += dtfm * f[i][2];
     }
     const double Snew = pair->entropy_after_heat(i, S[i], Q);
+    if (!std::isfinite(Snew)) report_nonfinite(i, ANY);    // a non-finite input names itself
+    if (!std::isfinite(Snew) && !std::isfinite(Q))
+      error->one(FLERR,
+                 "fix {}: atom {} receives a non-finite heat ({}) at step {} (heat rate {}, "
+                 "non-conservative force {}, {}, {}): the integration is unstable; check the "
+                 "timestep against the stable limits of compute sdpd/melt/dt",
+                 style, atom->tag[i], Q, update->ntimestep, q[i], g[i][0], g[i][1], g[i][2]);
     if (!std::isfinite(Snew))
       error->one(FLERR,
                  "fix {}: atom {} would lose more than its thermal energy in one step (heat {} "
@@ -291,9 +298,12 @@ void FixSDPDMeltNVE::check_finite()
     vmax2 = MAX(vmax2, v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
   }
   if (acc != 0.0) {
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) report_nonfinite(i);    // returns only if atom i is finite
-    report_nonfinite(-1);
+    // the integrated state first: a non-finite x, v or S makes the neighbours' forces and
+    // densities non-finite in the next compute (report_nonfinite returns if all are finite)
+    for (int which : {STATE, DERIVED})
+      for (int i = 0; i < nlocal; i++)
+        if (mask[i] & groupbit) report_nonfinite(i, which);
+    report_nonfinite(-1, ANY);
   }
   // an atom that drifts further than a kernel support in one step skips its neighbours (and
   // is lost by the neighbour lists soon after): name it instead of "Lost atoms"
@@ -301,7 +311,7 @@ void FixSDPDMeltNVE::check_finite()
   if (dtcheck == DTCHECK_NO || !(vmax2 * dt * dt > min_support * min_support)) return;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || (!bodies.empty() && held(i))) continue;
-    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double speed = std::hypot(v[i][0], v[i][1], v[i][2]);    // no overflow
     const double support = pair->cutoff(atom->type[i], atom->type[i]);
     if (speed * dt > support)
       error->one(FLERR,
@@ -316,34 +326,42 @@ void FixSDPDMeltNVE::check_finite()
   }
 }
 
-void FixSDPDMeltNVE::report_nonfinite(int i)
+void FixSDPDMeltNVE::report_nonfinite(int i, int which)
 {
   if (i < 0) error->one(FLERR, "fix {}: non-finite sum of finite values", style);
-  const double *vec[3] = {atom->x[i], atom->v[i], atom->f[i]};
-  static const char *const vec_names[3] = {"position", "velocity", "force"};
-  const double scalars[4] = {pair->entropy()[i], pair->temperature()[i], pair->pressure()[i],
-                             pair->number_density()[i]};
-  static const char *const scalar_names[4] = {"entropy", "temperature", "pressure",
-                                              "number density"};
-  std::string what, value;
-  for (int q = 0; q < 3 && what.empty(); q++)
-    if (!std::isfinite(vec[q][0]) || !std::isfinite(vec[q][1]) || !std::isfinite(vec[q][2])) {
-      what = vec_names[q];
-      value = fmt::format("{}, {}, {}", vec[q][0], vec[q][1], vec[q][2]);
-    }
-  for (int q = 0; q < 4 && what.empty(); q++)
-    if (!std::isfinite(scalars[q])) {
-      what = scalar_names[q];
-      value = fmt::format("{}", scalars[q]);
-    }
-  if (what.empty()) return;
-  const std::string limit = last_limit < HUGE_VAL
-      ? fmt::format(" (smallest limit {:.6g} at the last check)", last_limit)
-      : std::string();
-  error->one(FLERR,
-             "fix {}: atom {} has a non-finite {} ({}) at step {}: the integration is unstable; "
-             "check timestep {} against the stable limits of compute sdpd/melt/dt{}",
-             style, atom->tag[i], what, value, update->ntimestep, update->dt, limit);
+  // in the order in which each follows from the one before within a step: x -> number density
+  // -> (entropy) -> temperature, pressure -> force -> velocity; the integrated state (x, v, S)
+  // or the derived quantities alone for which = STATE or DERIVED
+  const double *const x = atom->x[i], *const v = atom->v[i], *const f = atom->f[i];
+  const struct {
+    const char *name;
+    const double *value;
+    int n;
+    int kind;
+  } all_quantities[7] = {{"position", x, 3, STATE},
+                         {"number density", pair->number_density() + i, 1, DERIVED},
+                         {"entropy", pair->entropy() + i, 1, STATE},
+                         {"temperature", pair->temperature() + i, 1, DERIVED},
+                         {"pressure", pair->pressure() + i, 1, DERIVED},
+                         {"force", f, 3, DERIVED},
+                         {"velocity", v, 3, STATE}};
+  for (const auto &q : all_quantities) {
+    if (which != ANY && q.kind != which) continue;
+    bool finite = true;
+    for (int d = 0; d < q.n; d++) finite = finite && std::isfinite(q.value[d]);
+    if (finite) continue;
+    const std::string value = q.n == 3
+        ? fmt::format("{}, {}, {}", q.value[0], q.value[1], q.value[2])
+        : fmt::format("{}", q.value[0]);
+    const std::string limit = last_limit < HUGE_VAL
+        ? fmt::format(" (smallest limit {:.6g} at the last check)", last_limit)
+        : std::string();
+    error->one(FLERR,
+               "fix {}: atom {} has a non-finite {} ({}) at step {}: the integration is "
+               "unstable; check timestep {} against the stable limits of compute "
+               "sdpd/melt/dt{}",
+               style, atom->tag[i], q.name, value, update->ntimestep, update->dt, limit);
+  }
 }
 
 /* ----------------------------------------------------------------------

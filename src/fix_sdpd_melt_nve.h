@@ -71,7 +71,9 @@ class FixSDPDMeltNVE : public Fix {
   double dt_last_kick;     // time step of the last final_integrate (for the booking)
   void check_time_step(bool at_setup);
   void check_finite();
-  void report_nonfinite(int i);    // an error if atom i (or i < 0) is not finite
+  // an error naming the first non-finite quantity of atom i (i < 0: an error), else returns
+  enum { ANY, STATE, DERIVED };
+  void report_nonfinite(int i, int which);
 };
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,7 @@
 #include "compute_sdpd_melt_atom.h"
 #include "compute_sdpd_melt_dt.h"
 #include "compute_sdpd_melt_energy.h"
+#include "fix_sdpd_melt_dt_reset.h"
 #include "fix_sdpd_melt_nve.h"
 #include "fix_sdpd_melt_phase.h"
 #include "fix_sdpd_melt_surface.h"
@@ -21,6 +22,10 @@ using namespace LAMMPS_NS;
 namespace {
 Pair *pair_creator(LAMMPS *lmp) { return new PairSDPDMelt(lmp); }
 Fix *fix_nve_creator(LAMMPS *lmp, int narg, char **arg) { return new FixSDPDMeltNVE(lmp, narg, arg); }
+Fix *fix_dt_reset_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixSDPDMeltDtReset(lmp, narg, arg);
+}
 Fix *fix_phase_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new FixSDPDMeltPhase(lmp, narg, arg);
@@ -69,6 +74,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &pair_creator, false);
   add(reg, lmp, handle, "fix", "sdpd/melt/nve", "velocity-Verlet for x, v and entropy (sdpd-melt)",
       (void *) &fix_nve_creator, true);
+  add(reg, lmp, handle, "fix", "sdpd/melt/dt/reset",
+      "adaptive time step from the stable limits (sdpd-melt)", (void *) &fix_dt_reset_creator,
+      true);
   add(reg, lmp, handle, "fix", "sdpd/melt/phase", "ice that melts: phase change, rigid ice (sdpd-melt)",
       (void *) &fix_phase_creator, true);
   add(reg, lmp, handle, "fix", "sdpd/melt/wall", "wall particles at a fixed temperature (sdpd-melt)",
