@@ -56,6 +56,6 @@ target_compile_options(sdpdmeltplugin PRIVATE -Wall -Wextra -Wno-unused-paramete
 set_target_properties(sdpdmeltplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Unit tests of the pure physics functions: no LAMMPS needed.
-add_executable(sdpd_unit_tests "${SDPD_TESTS}/test_physics.cpp")
+add_executable(sdpd_unit_tests "${SDPD_TESTS}/test_physics.cpp" "${SDPD_SRC}/sdpd_random.cpp")
 target_include_directories(sdpd_unit_tests PRIVATE "${SDPD_SRC}")
-target_compile_options(sdpd_unit_tests PRIVATE -Wall -Wextra)
+target_compile_options(sdpd_unit_tests PRIVATE -Wall -Wextra -fno-math-errno)

@@ -18,7 +18,6 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "sdpd_limits.h"
 #include "sdpd_pair_terms.h"
 #include "sdpd_random.h"
 

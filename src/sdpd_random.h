@@ -138,12 +138,11 @@ inline void box_muller(uint32_t a, uint32_t b, double &g0, double &g1)
   g1 = rad * s;
 }
 
-// Box-Muller over n word pairs (a vectorised loop).
-inline void box_muller_batch(int n, const uint32_t *__restrict a, const uint32_t *__restrict b,
-                             double *__restrict g0, double *__restrict g1)
-{
-  for (int k = 0; k < n; k++) box_muller(a[k], b[k], g0[k], g1[k]);
-}
+// Box-Muller over n word pairs, a vectorised loop (sdpd_random.cpp: compiled for SSE2, AVX2 and
+// AVX-512 and chosen at run time; without contraction into FMA, so every version gives bitwise
+// the numbers of box_muller()).
+void box_muller_batch(int n, const uint32_t *__restrict a, const uint32_t *__restrict b,
+                      double *__restrict g0, double *__restrict g1);
 
 // Four standard normals from one Philox block.
 inline void philox_gaussian4(const uint32_t counter[4], const uint32_t key[2], double g[4])

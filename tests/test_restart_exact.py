@@ -39,7 +39,8 @@ def test_kill9_resume_is_bitwise_on_two_ranks(run_deck: RunDeck, tmp_path: Path)
     long_run = {**common, "nsteps": 100 * nsteps}
     cmd = build_command(DECKS / "box.lmp", log, np=2,
                         variables={k: str(v) for k, v in long_run.items()})
-    proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+    out = (work / "mpirun.out").open("w")
+    proc = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=subprocess.STDOUT,
                             start_new_session=True)
     try:
         deadline = time.monotonic() + 300
@@ -48,10 +49,12 @@ def test_kill9_resume_is_bitwise_on_two_ranks(run_deck: RunDeck, tmp_path: Path)
         while _last_step(log) < every + 20 and proc.poll() is None:
             assert time.monotonic() < deadline, "the run did not reach its first restart"
             time.sleep(0.02)
-        assert proc.poll() is None, "the run stopped before it was killed"
+        assert proc.poll() is None, ("the run stopped before it was killed",
+                                     (work / "mpirun.out").read_text()[-2000:])
         os.kill(proc.pid, signal.SIGKILL)    # kill -9 of mpirun itself
         proc.wait(timeout=60)
     finally:
+        out.close()
         try:    # and of any rank it left behind
             os.killpg(proc.pid, signal.SIGKILL)
         except ProcessLookupError:

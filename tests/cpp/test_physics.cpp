@@ -226,6 +226,30 @@ TEST(fast_log_and_sincos_accuracy)
   return ok;
 }
 
+TEST(box_muller_batch_is_bitwise_the_scalar_transform)
+{
+  // the vectorised batch (whichever instruction set the CPU picks) against box_muller()
+  const int n = 1003;    // not a multiple of any vector width: the remainder loop too
+  std::vector<uint32_t> a(n), b(n);
+  std::vector<double> g0(n), g1(n);
+  uint32_t x = 2463534242u;
+  for (int k = 0; k < n; k++) {
+    x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+    a[k] = x;
+    x ^= x << 13, x ^= x >> 17, x ^= x << 5;
+    b[k] = x;
+  }
+  a[0] = 0u, a[1] = 0xffffffffu, b[2] = 0u, b[3] = 0xffffffffu;    // the extremes
+  box_muller_batch(n, a.data(), b.data(), g0.data(), g1.data());
+  bool ok = true;
+  for (int k = 0; k < n; k++) {
+    double s0, s1;
+    box_muller(a[k], b[k], s0, s1);
+    ok &= check(s0 == g0[k] && s1 == g1[k], "batch == scalar", g0[k], s0, 0);
+  }
+  return ok;
+}
+
 TEST(gaussian_moments)
 {
   // 4e5 normals: standard errors 1.6e-3 (mean), 2.2e-3 (variance), 3.9e-3 (4th moment / 3).
