@@ -34,6 +34,10 @@ ComputeSDPDMeltAtom::ComputeSDPDMeltAtom(LAMMPS *lmp, int narg, char **arg) :
                  "compute {}: unknown value '{}' (accepted: entropy, temperature, pressure, "
                  "number_density, density, energy, phase, melt_fraction)",
                  style, arg[iarg]);
+    for (int f : fields)
+      if (f == k)
+        error->all(FLERR, "compute {}: value '{}' is given twice (each value at most once)", style,
+                   arg[iarg]);
     fields.push_back(k);
   }
   if (fields.empty())

@@ -14,6 +14,7 @@
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
+#include "sdpd_args.h"
 #include "sdpd_eos.h"
 #include "sdpd_rigid.h"
 
@@ -49,28 +50,36 @@ FixSDPDMeltPhase::FixSDPDMeltPhase(LAMMPS *lmp, int narg, char **arg) :
                "[body rigid|pinned|free] (got {} arguments after the style)",
                style, narg - 3);
   const int ntypes = atom->ntypes;
-  solid_type = utils::inumeric(FLERR, arg[3], false, lmp);
+  const std::string where = fmt::format("fix {}", style);
+  const std::string types = fmt::format("must be 1-{}", ntypes);
+  solid_type = parse_integer(FLERR, lmp, where.c_str(), "solid-type", arg[3], types.c_str());
   if (solid_type < 1 || solid_type > ntypes)
     error->all(FLERR, "fix {}: solid-type = {} is out of range (must be 1-{})", style, arg[3],
                ntypes);
-  liquid_type = utils::inumeric(FLERR, arg[4], false, lmp);
+  liquid_type = parse_integer(FLERR, lmp, where.c_str(), "liquid-type", arg[4], types.c_str());
   if (liquid_type < 1 || liquid_type > ntypes)
     error->all(FLERR, "fix {}: liquid-type = {} is out of range (must be 1-{})", style, arg[4],
                ntypes);
   if (liquid_type == solid_type)
     error->all(FLERR, "fix {}: liquid-type = {} must differ from solid-type", style, arg[4]);
-  T_melt = utils::numeric(FLERR, arg[5], false, lmp);
+  T_melt = parse_number(FLERR, lmp, where.c_str(), "T_m", arg[5], "must be > 0, temperature");
   if (!(T_melt > 0.0))
     error->all(FLERR, "fix {}: T_m = {} is out of range (must be > 0, temperature)", style,
                arg[5]);
-  latent_heat = utils::numeric(FLERR, arg[6], false, lmp);
+  latent_heat = parse_number(FLERR, lmp, where.c_str(), "L", arg[6], "must be > 0, energy/mass");
   if (!(latent_heat > 0.0))
     error->all(FLERR, "fix {}: L = {} is out of range (must be > 0, energy/mass)", style, arg[6]);
 
+  bool threshold_given = false, body_given = false;
   for (int iarg = 7; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword '{}' needs a value", style, key);
     const char *val = arg[iarg + 1];
+    bool &given = strcmp(key, "threshold") == 0 ? threshold_given : body_given;
+    if ((strcmp(key, "threshold") == 0 || strcmp(key, "body") == 0) && given)
+      error->all(FLERR, "fix {}: keyword '{}' is given twice (each keyword at most once)", style,
+                 key);
+    given = true;
     if (strcmp(key, "threshold") == 0) {
       if (strcmp(val, "exact") == 0)
         threshold = THRESHOLD_EXACT;

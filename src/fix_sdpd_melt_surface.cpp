@@ -13,6 +13,8 @@
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
+#include "sdpd_args.h"
+
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -29,11 +31,14 @@ FixSDPDMeltSurface::FixSDPDMeltSurface(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 5)
     error->all(FLERR, "fix {}: expected h_c T_air after the style (got {} arguments)", style,
                narg - 3);
-  h_c = utils::numeric(FLERR, arg[3], false, lmp);
+  const std::string where = fmt::format("fix {}", style);
+  h_c = SDPDMelt::parse_number(FLERR, lmp, where.c_str(), "h_c", arg[3],
+                               "must be >= 0, power/(area temperature)");
   if (!(h_c >= 0.0))
     error->all(FLERR, "fix {}: h_c = {} is out of range (must be >= 0, power/(area temperature))",
                style, arg[3]);
-  T_air = utils::numeric(FLERR, arg[4], false, lmp);
+  T_air = SDPDMelt::parse_number(FLERR, lmp, where.c_str(), "T_air", arg[4],
+                                 "must be > 0, temperature");
   if (!(T_air > 0.0))
     error->all(FLERR, "fix {}: T_air = {} is out of range (must be > 0, temperature)", style,
                arg[4]);

@@ -14,6 +14,8 @@
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
+#include "sdpd_args.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -31,13 +33,17 @@ FixSDPDMeltWall::FixSDPDMeltWall(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4)
     error->all(FLERR, "fix {}: expected T_wall (temperature) after the style (got {} arguments)",
                style, narg - 3);
-  T_wall = utils::numeric(FLERR, arg[3], false, lmp);
+  const std::string where = fmt::format("fix {}", style);
+  T_wall = SDPDMelt::parse_number(FLERR, lmp, where.c_str(), "T_wall", arg[3],
+                                  "must be > 0, temperature");
   if (!(T_wall > 0.0))
     error->all(FLERR, "fix {}: T_wall = {} is out of range (must be > 0, temperature)", style,
                arg[3]);
   for (int iarg = 4; iarg < narg;) {
     const char *key = arg[iarg];
     if (strcmp(key, "plane") == 0) {
+      if (plane)
+        error->all(FLERR, "fix {}: keyword plane is given twice (one fix per wall)", style);
       if (iarg + 2 >= narg)
         error->all(FLERR, "fix {} plane: expected a face (xlo, xhi, ylo, yhi, zlo, zhi) and a "
                    "coordinate (distance units)", style);
@@ -52,12 +58,17 @@ FixSDPDMeltWall::FixSDPDMeltWall(LAMMPS *lmp, int narg, char **arg) :
       side = k % 2 == 0 ? 1 : -1;
       if (axis == 2 && domain->dimension == 2)
         error->all(FLERR, "fix {} plane: face {} needs a 3D simulation", style, face);
-      coord = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      coord = SDPDMelt::parse_number(FLERR, lmp, where.c_str(), "plane coord", arg[iarg + 2],
+                                     "any finite number, distance units");
       plane = true;
       iarg += 3;
     } else if (strcmp(key, "kappa") == 0) {
       if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword kappa needs a value", style);
-      kappa_wall = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (kappa_wall > 0.0)
+        error->all(FLERR, "fix {}: keyword kappa is given twice (each keyword at most once)",
+                   style);
+      kappa_wall = SDPDMelt::parse_number(FLERR, lmp, where.c_str(), "kappa", arg[iarg + 1],
+                                          "must be > 0, power/(length temperature)");
       if (!(kappa_wall > 0.0))
         error->all(FLERR, "fix {}: kappa = {} is out of range (must be > 0, power/(length "
                    "temperature))", style, arg[iarg + 1]);

@@ -17,12 +17,15 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "sdpd_args.h"
 #include "sdpd_limits.h"
 #include "sdpd_pair_terms.h"
 #include "sdpd_random.h"
 
 #include <cmath>
 #include <cstring>
+#include <set>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace SDPDMelt;
@@ -45,6 +48,14 @@ const char cite_sdpd_melt[] =
 const char *const material_keywords[] = {"rho0", "c", "cv", "eta", "zeta", "kappa",
                                          "T0", "P0", "alpha", "gamma"};
 constexpr int n_material_keywords = 10;
+// Largest cutoff per periodic box length (init_one()).
+constexpr double MAX_CUT_BOX = 4.0;
+// Their accepted values (the checks are in coeff(); doc/arguments.rst lists them).
+const char *const material_ranges[] = {
+    "must be > 0, mass/volume", "must be > 0, velocity", "must be > 0, energy/(mass temperature)",
+    "must be >= 0, pressure*time", "must be >= 0 and <= (D+2)/D eta, pressure*time",
+    "must be >= 0, power/(length temperature)", "must be > 0, temperature",
+    "any finite number, pressure", "any finite number, 1/temperature", "must be > 1"};
 // Keywords a new material must name (the others have documented defaults).
 const char *const required_keywords[] = {"rho0", "c", "cv", "eta", "kappa", "T0"};
 constexpr int n_required_keywords = 6;
@@ -151,16 +162,19 @@ void PairSDPDMelt::settings(int narg, char **arg)
   seed = 0;
   noise_flag = conduction_flag = bulk_flag = tension_flag = 1;
   zeta_cap_flag = 0;
-  cut_global = utils::numeric(FLERR, arg[0], false, lmp);
+  cut_global = parse_number(FLERR, lmp, style, "cutoff", arg[0], "must be > 0, distance units");
   if (cut_global <= 0.0)
     error->all(FLERR, "{}: cutoff = {} is out of range (must be > 0, distance units)", style,
                arg[0]);
 
   bool seed_given = false;
+  std::set<std::string> seen;
   for (int iarg = 1; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", style, key);
     const char *val = arg[iarg + 1];
+    if (!seen.insert(key).second)
+      error->all(FLERR, "{}: keyword '{}' is given twice (each keyword at most once)", style, key);
     if (strcmp(key, "kernel") == 0) {
       if (strcmp(val, "lucy") == 0)
         kernel = KERNEL_LUCY;
@@ -189,8 +203,10 @@ void PairSDPDMelt::settings(int narg, char **arg)
     } else if (strcmp(key, "zeta/cap") == 0) {
       zeta_cap_flag = yes_no(style, key, val, error);
     } else if (strcmp(key, "seed") == 0) {
-      seed = utils::inumeric(FLERR, val, false, lmp);
-      if (seed <= 0) error->all(FLERR, "{} seed: {} is out of range (must be > 0)", style, val);
+      seed = parse_integer(FLERR, lmp, style, "seed", val, "must be > 0 and <= 2147483647");
+      if (seed <= 0)
+        error->all(FLERR, "{} seed: {} is out of range (must be > 0 and <= 2147483647)", style,
+                   val);
       seed_given = true;
     } else {
       error->all(FLERR,
@@ -225,11 +241,13 @@ void PairSDPDMelt::parse_coeff_keywords(int narg, char **arg, Material &m, int &
   for (int iarg = 2; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", style, key);
-    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(key, "cut") == 0) {
+      if (cut_given)
+        error->all(FLERR, "{}: keyword 'cut' is given twice (each keyword at most once)", style);
+      const char *range = "must be > 0, distance units";
+      const double value = parse_number(FLERR, lmp, style, key, arg[iarg + 1], range);
       if (value <= 0.0)
-        error->all(FLERR, "{}: cut = {} is out of range (must be > 0, distance units)", style,
-                   arg[iarg + 1]);
+        error->all(FLERR, "{}: cut = {} is out of range ({})", style, arg[iarg + 1], range);
       cut_one = value;
       cut_given = 1;
       continue;
@@ -241,7 +259,9 @@ void PairSDPDMelt::parse_coeff_keywords(int narg, char **arg, Material &m, int &
                  "{}: unknown keyword '{}' (accepted: rho0, c, cv, eta, zeta, kappa, T0, P0, "
                  "alpha, gamma, cut)",
                  style, key);
-    *material_field(m, k) = value;
+    if (given_mask & (1 << k))
+      error->all(FLERR, "{}: keyword '{}' is given twice (each keyword at most once)", style, key);
+    *material_field(m, k) = parse_number(FLERR, lmp, style, key, arg[iarg + 1], material_ranges[k]);
     given_mask |= 1 << k;
   }
 }
@@ -253,6 +273,23 @@ void PairSDPDMelt::coeff(int narg, char **arg)
     error->all(FLERR, "{}: expected I J keyword value ... (see doc/pair_sdpd_melt.rst)", style);
   if (!allocated) allocate();
 
+  // utils::bounds aborts (an uncaught std::invalid_argument) on "-" or "--" and truncates
+  // numbers beyond an int: accept only n, *, n*, *n and n*m with at most 9 digits each
+  for (int k = 0; k < 2; k++) {
+    int stars = 0, digits = 0;
+    bool ok = arg[k][0] != '\0';
+    for (const char *c = arg[k]; *c && ok; c++) {
+      if (*c == '*') {
+        ok = ++stars == 1;
+        digits = 0;
+      } else {
+        ok = *c >= '0' && *c <= '9' && ++digits <= 9;
+      }
+    }
+    if (!ok)
+      error->all(FLERR, "{}: {} = '{}' is not an atom type or a type range (n, *, n*, *n, n*m)",
+                 style, k == 0 ? "I" : "J", arg[k]);
+  }
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
@@ -316,6 +353,9 @@ void PairSDPDMelt::coeff(int narg, char **arg)
           m.zeta = zmax;
         }
         m.K = m.rho0 * m.c * m.c;
+        if (!std::isfinite(m.K) || m.K <= 0.0)
+          error->all(FLERR, "{}: type {} has a bulk modulus rho0 c^2 = {} * {}^2 that is not a "
+                     "finite positive number (rho0 or c out of range)", style, i, m.rho0, m.c);
         mat[i] = m;
         mat_set[i] = 1;
         setflag[i][i] = 1;
@@ -385,6 +425,15 @@ double PairSDPDMelt::init_one(int i, int j)
     error->all(FLERR, "pair sdpd/melt: type {} has no material (pair_coeff {} {} rho0 ...)",
                mat_set[i] ? j : i, mat_set[i] ? j : i, mat_set[i] ? j : i);
   if (!cut_set[i][j] && i != j) cut[i][j] = 0.5 * (cut[i][i] + cut[j][j]);
+  // For its ghosts LAMMPS copies a periodic box (2 cut/L + 1)^D times: a cutoff of 1.5 in a
+  // box of 4e-6 hangs it. A few box lengths are allowed (and meet the neighbour-list limits).
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int d = 0; d < domain->dimension; d++)
+    if (periodic[d] && cut[i][j] > MAX_CUT_BOX * domain->prd[d])
+      error->all(FLERR,
+                 "pair sdpd/melt: the cutoff {} of types {} {} is more than {} times the periodic "
+                 "box length {} along {}: make the box larger or the cutoff smaller",
+                 cut[i][j], i, j, MAX_CUT_BOX, domain->prd[d], "xyz"[d]);
   cut[j][i] = cut[i][j];
   kern[i][j] = kern[j][i] = kernel_coeffs(kernel, domain->dimension, cut[i][j]);
 

@@ -14,6 +14,8 @@
 #include "modify.h"
 #include "pair_sdpd_melt.h"
 
+#include "sdpd_args.h"
+
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -25,7 +27,8 @@ void SDPDMeltTemperature::command(int narg, char **arg)
   if (domain->box_exist == 0) error->all(FLERR, "{}: define the box and atoms first", name);
   const int igroup = group->find(arg[0]);
   if (igroup < 0) error->all(FLERR, "{}: group '{}' does not exist", name, arg[0]);
-  const double T = utils::numeric(FLERR, arg[1], false, lmp);
+  const double T =
+      SDPDMelt::parse_number(FLERR, lmp, name, "T", arg[1], "must be > 0, temperature");
   if (!(T > 0.0)) error->all(FLERR, "{}: T = {} is out of range (must be > 0, temperature)", name, arg[1]);
   auto pair = dynamic_cast<PairSDPDMelt *>(force->pair_match("^sdpd/melt", 0));
   if (!pair) error->all(FLERR, "{}: define pair_style sdpd/melt and its pair_coeff first", name);
