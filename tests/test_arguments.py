@@ -1,0 +1,360 @@
+"""Every argument of every style (doc/arguments.rst): a value outside its accepted range stops
+LAMMPS with an error that names the argument.
+
+ROWS is the table of doc/arguments.rst (command, argument, units, accepted, default), each
+with the bad inputs that probe it; test_table_matches_doc keeps the two identical.
+"""
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+from sdpdmelt.paths import run_env
+
+os.environ.update(run_env())    # LAMMPS_PLUGIN_PATH etc. before the lammps module loads
+from lammps import lammps    # noqa: E402
+
+DOC = Path(__file__).resolve().parents[1] / "doc" / "arguments.rst"
+
+# 3 types in a 4x4x4 box: 1 liquid, 2 ice, 3 plate; groups ice, liquid
+SETUP = """
+units si
+dimension 3
+atom_style atomic
+boundary p p p
+lattice sc 1e-6
+region box block 0 4 0 4 0 4
+create_box 3 box
+create_atoms 1 box
+region ice block 1 2.5 1 2.5 1 2.5
+set region ice type 2
+mass * 1e-15
+group ice type 2
+group liquid type 1
+neighbor 3e-7 bin
+"""
+PS = "pair_style sdpd/melt 2.5e-6 noise no"
+PC = "pair_coeff * * rho0 1000 c 1 cv 4186 eta 1e-3 kappa 0.6 T0 273.15"
+NVE = "fix nve all sdpd/melt/nve"
+PAIR = [PS, PC]
+
+
+@dataclass
+class Bad:
+    """Commands after SETUP, and the texts the error message must contain."""
+    commands: list[str]
+    expect: list[str]
+
+
+@dataclass
+class Row:
+    command: str
+    argument: str
+    units: str
+    accepted: str
+    default: str
+    bad: list[Bad] = field(default_factory=list)
+
+    def cells(self) -> list[str]:
+        return [self.command, self.argument, self.units, self.accepted, self.default]
+
+
+def pair_style(args: str, *expect: str) -> Bad:
+    return Bad([f"pair_style sdpd/melt {args}"], ["pair_style sdpd/melt", *expect])
+
+
+def pair_coeff(args: str, *expect: str, style: str = PS) -> Bad:
+    return Bad([style, f"pair_coeff {args}"], list(expect))
+
+
+def coeff_kw(key: str, value: str, *expect: str) -> Bad:
+    """The good pair_coeff with key set to value (added, or replacing its value)."""
+    good = PC.split()
+    if key in good:
+        good[good.index(key) + 1] = value
+    else:
+        good += [key, value]
+    return Bad([PS, " ".join(good)], ["pair_coeff sdpd/melt", f"{key} = ", *expect])
+
+
+def fix(line: str, *expect: str) -> Bad:
+    style = line.split()[2]
+    return Bad(PAIR + [NVE, f"fix {line}"], [f"fix {style}", *expect])
+
+
+PHASE = "ph ice sdpd/melt/phase"
+WALL = "w liquid sdpd/melt/wall"
+SURF = "s liquid sdpd/melt/surface"
+TYPES_1_3 = "must be 1-3"
+
+ROWS: list[Row] = [
+    # ------------------------------------------------------------------ pair_style sdpd/melt
+    Row("pair_style sdpd/melt", "cutoff", "distance",
+        "finite number > 0; at most 4 periodic box lengths (checked at the run)", "required", [
+        pair_style("0 noise no", "cutoff = 0", "must be > 0"),
+        pair_style("-1 noise no", "cutoff = -1", "must be > 0"),
+        pair_style("abc noise no", "cutoff = 'abc' is not a number"),
+        pair_style("nan noise no", "cutoff = 'nan' is not a number"),
+        pair_style("1e999 noise no", "cutoff = 1e999", "beyond the range of a double"),
+        pair_style("", "expected a cutoff"),
+        Bad(["pair_style sdpd/melt 1.5 noise no", PC, NVE, "run 0"],
+            ["pair sdpd/melt", "cutoff 1.5", "more than 4 times the periodic box length"])]),
+    Row("pair_style sdpd/melt", "kernel", "", "lucy or wendland", "wendland", [
+        pair_style("2.5e-6 noise no kernel cubic", "kernel", "'cubic'", "lucy or wendland")]),
+    Row("pair_style sdpd/melt", "eos", "", "separable, tait or taylor", "separable", [
+        pair_style("2.5e-6 noise no eos ideal", "eos", "'ideal'", "separable, tait or taylor")]),
+    Row("pair_style sdpd/melt", "noise", "", "yes or no; yes needs seed", "yes", [
+        pair_style("2.5e-6 noise 1", "noise", "'1'", "yes or no"),
+        pair_style("2.5e-6", "noise yes needs 'seed N'")]),
+    Row("pair_style sdpd/melt", "seed", "", "integer 1 to 2147483647", "none", [
+        pair_style("2.5e-6 seed 0", "seed", "must be > 0"),
+        pair_style("2.5e-6 seed -3", "seed", "-3", "must be > 0"),
+        pair_style("2.5e-6 seed 1.5", "seed = '1.5' is not an integer"),
+        pair_style("2.5e-6 seed 2147483648", "seed = 2147483648 is out of range")]),
+    Row("pair_style sdpd/melt", "conduction", "", "yes or no", "yes", [
+        pair_style("2.5e-6 noise no conduction off", "conduction", "'off'", "yes or no")]),
+    Row("pair_style sdpd/melt", "bulk", "", "yes or no", "yes", [
+        pair_style("2.5e-6 noise no bulk 0", "bulk", "'0'", "yes or no")]),
+    Row("pair_style sdpd/melt", "zeta/cap", "", "yes or no", "no", [
+        pair_style("2.5e-6 noise no zeta/cap true", "zeta/cap", "'true'", "yes or no")]),
+    Row("pair_style sdpd/melt", "tension", "", "yes or no; no needs eos separable or tait", "yes", [
+        pair_style("2.5e-6 noise no tension none", "tension", "'none'", "yes or no"),
+        Bad(["pair_style sdpd/melt 2.5e-6 noise no eos taylor tension no", PC, NVE, "run 0"],
+            ["pair sdpd/melt", "tension no", "eos taylor"])]),
+    Row("pair_style sdpd/melt", "(keywords)", "",
+        "each at most once and with its value; no other keywords", "", [
+            pair_style("2.5e-6 noise no noise yes", "keyword 'noise' is given twice"),
+            pair_style("2.5e-6 noise no seed", "keyword 'seed' needs a value"),
+            pair_style("2.5e-6 noise no colour red", "unknown keyword 'colour'")]),
+    # ------------------------------------------------------------------ pair_coeff
+    Row("pair_coeff (sdpd/melt)", "I, J", "atom types",
+        "n, *, n*, *n or n*m (at most 9 digits each) within 1 to ntypes; material keywords "
+        "need a pair I = J", "required", [
+            pair_coeff("0 0 rho0 1", "Invalid range string: 0"),
+            pair_coeff("1 4 cut 1e-6", "Numeric index 4 is out of bounds (1-3)"),
+            pair_coeff("-- * cut 1e-6", "pair_coeff sdpd/melt", "I = '--' is not an atom type"),
+            pair_coeff("1 1*2*3 cut 1e-6", "J = '1*2*3' is not an atom type"),
+            pair_coeff("1*4294967297 1 cut 1e-6", "I = '1*4294967297' is not an atom type"),
+            pair_coeff("1 2 rho0 1000", "pair_coeff sdpd/melt", "material keywords",
+                       "need I = J"),
+            pair_coeff("1 1", "pair_coeff sdpd/melt", "expected I J keyword value")]),
+    Row("pair_coeff (sdpd/melt)", "rho0", "mass/volume", "finite number > 0", "required", [
+        coeff_kw("rho0", "0", "must be > 0"), coeff_kw("rho0", "-1000", "must be > 0"),
+        coeff_kw("rho0", "nan", "is not a number"),
+        coeff_kw("rho0", "1e999", "beyond the range of a double")]),
+    Row("pair_coeff (sdpd/melt)", "c", "velocity", "finite number > 0, with rho0 c^2 finite",
+        "required", [
+            coeff_kw("c", "0", "must be > 0"), coeff_kw("c", "-2", "must be > 0"),
+            coeff_kw("c", "inf", "is not a number"),
+            Bad([PS, PC.replace("c 1 ", "c 1e200 ")],
+                ["pair_coeff sdpd/melt", "rho0 c^2", "not a finite positive number"])]),
+    Row("pair_coeff (sdpd/melt)", "cv", "energy/(mass temperature)", "finite number > 0",
+        "required", [coeff_kw("cv", "0", "must be > 0"), coeff_kw("cv", "-1", "must be > 0"),
+                     coeff_kw("cv", "x", "is not a number")]),
+    Row("pair_coeff (sdpd/melt)", "eta", "pressure*time", "finite number >= 0", "required", [
+        coeff_kw("eta", "-1", "must be >= 0"), coeff_kw("eta", "NaN", "is not a number")]),
+    Row("pair_coeff (sdpd/melt)", "zeta", "pressure*time",
+        "finite number >= 0 and <= (D+2)/D eta (or capped there with zeta/cap yes)", "0", [
+            coeff_kw("zeta", "-1", "must be >= 0"),
+            coeff_kw("zeta", "2e-3", "(D+2)/D eta", "zeta/cap")]),
+    Row("pair_coeff (sdpd/melt)", "kappa", "power/(length temperature)", "finite number >= 0",
+        "required", [coeff_kw("kappa", "-0.5", "must be >= 0"),
+                     coeff_kw("kappa", "1e-999", "beyond the range of a double")]),
+    Row("pair_coeff (sdpd/melt)", "T0", "temperature", "finite number > 0", "required", [
+        coeff_kw("T0", "0", "must be > 0"), coeff_kw("T0", "-5", "must be > 0")]),
+    Row("pair_coeff (sdpd/melt)", "P0", "pressure", "any finite number", "0", [
+        coeff_kw("P0", "nan", "is not a number"),
+        coeff_kw("P0", "-1e999", "beyond the range of a double")]),
+    Row("pair_coeff (sdpd/melt)", "alpha", "1/temperature",
+        "any finite number; eos taylor: abs(alpha) < sqrt(cv/(c^2 T0))", "0", [
+            coeff_kw("alpha", "inf", "is not a number"),
+            Bad(["pair_style sdpd/melt 2.5e-6 eos taylor noise no", PC + " alpha 10", NVE,
+                 "run 0"], ["pair sdpd/melt eos taylor", "alpha = 10", "non-convex"])]),
+    Row("pair_coeff (sdpd/melt)", "gamma", "", "finite number > 1", "7", [
+        coeff_kw("gamma", "1", "must be > 1"), coeff_kw("gamma", "0.5", "must be > 1")]),
+    Row("pair_coeff (sdpd/melt)", "cut", "distance",
+        "finite number > 0; at most 4 periodic box lengths (checked at the run)",
+        "the pair_style cutoff for I = J; the mean of I,I and J,J for I != J", [
+            coeff_kw("cut", "0", "must be > 0"), coeff_kw("cut", "-1", "must be > 0"),
+            Bad([PS, PC, "pair_coeff 1 2 cut 2e-5", NVE, "run 0"],
+                ["cutoff 2e-05 of types 1 2", "more than 4 times the periodic box length"])]),
+    Row("pair_coeff (sdpd/melt)", "(keywords)", "",
+        "each at most once and with its value; a new type needs rho0, c, cv, eta, kappa, T0",
+        "", [
+            Bad([PS, PC + " eta 2e-3"], ["pair_coeff sdpd/melt", "keyword 'eta' is given twice"]),
+            pair_coeff("* * rho0 1000 c 1", "pair_coeff sdpd/melt", "missing: cv eta kappa T0"),
+            pair_coeff(PC[11:] + " eta", "pair_coeff sdpd/melt", "keyword 'eta' needs a value"),
+            pair_coeff(PC[11:] + " viscosity 1", "unknown keyword 'viscosity'")]),
+    # ------------------------------------------------------------------ fixes
+    Row("fix sdpd/melt/nve", "(none)", "", "no arguments", "", [
+        Bad(PAIR + ["fix nve all sdpd/melt/nve 1"], ["fix sdpd/melt/nve", "takes no arguments"])]),
+    Row("fix sdpd/melt/phase", "solid-type", "atom type", "integer 1 to ntypes", "required", [
+        fix(f"{PHASE} 0 1 273.15 333550", "solid-type = 0", TYPES_1_3),
+        fix(f"{PHASE} 4 1 273.15 333550", "solid-type = 4", TYPES_1_3),
+        fix(f"{PHASE} 1.5 1 273.15 333550", "solid-type = '1.5' is not an integer"),
+        fix(f"{PHASE} 2 1 273.15", "expected solid-type liquid-type T_m L")]),
+    Row("fix sdpd/melt/phase", "liquid-type", "atom type",
+        "integer 1 to ntypes, other than solid-type", "required", [
+            fix(f"{PHASE} 2 -1 273.15 333550", "liquid-type = -1", TYPES_1_3),
+            fix(f"{PHASE} 2 2 273.15 333550", "liquid-type = 2 must differ from solid-type")]),
+    Row("fix sdpd/melt/phase", "T_m", "temperature", "finite number > 0", "required", [
+        fix(f"{PHASE} 2 1 0 333550", "T_m = 0", "must be > 0"),
+        fix(f"{PHASE} 2 1 nan 333550", "T_m = 'nan' is not a number")]),
+    Row("fix sdpd/melt/phase", "L", "energy/mass", "finite number > 0", "required", [
+        fix(f"{PHASE} 2 1 273.15 -1", "L = -1", "must be > 0"),
+        fix(f"{PHASE} 2 1 273.15 1e999", "L = 1e999", "beyond the range of a double")]),
+    Row("fix sdpd/melt/phase", "threshold", "", "exact or seed", "exact", [
+        fix(f"{PHASE} 2 1 273.15 333550 threshold loose", "threshold", "'loose'",
+            "exact or seed"),
+        fix(f"{PHASE} 2 1 273.15 333550 threshold seed threshold exact",
+            "keyword 'threshold' is given twice")]),
+    Row("fix sdpd/melt/phase", "body", "", "rigid, pinned or free", "rigid", [
+        fix(f"{PHASE} 2 1 273.15 333550 body soft", "body", "'soft'", "rigid, pinned or free"),
+        fix(f"{PHASE} 2 1 273.15 333550 body free body rigid", "keyword 'body' is given twice"),
+        fix(f"{PHASE} 2 1 273.15 333550 body", "keyword 'body' needs a value"),
+        fix(f"{PHASE} 2 1 273.15 333550 shape cube", "unknown keyword 'shape'")]),
+    Row("fix sdpd/melt/wall", "T_wall", "temperature", "finite number > 0", "required", [
+        fix(f"{WALL} 0", "T_wall = 0", "must be > 0"),
+        fix(f"{WALL} hot", "T_wall = 'hot' is not a number"),
+        fix(WALL, "expected T_wall")]),
+    Row("fix sdpd/melt/wall", "plane face", "",
+        "xlo, xhi, ylo, yhi, zlo or zhi (zlo, zhi in 3D only); plane at most once",
+        "none (particle mode)", [
+            fix(f"{WALL} 300 plane top 0", "plane", "face 'top' is not accepted"),
+            fix(f"{WALL} 300 plane xlo", "plane", "expected a face"),
+            fix(f"{WALL} 300 plane xlo 0 plane xhi 4e-6", "plane is given twice")]),
+    Row("fix sdpd/melt/wall", "plane coord", "distance", "any finite number", "", [
+        fix(f"{WALL} 300 plane ylo nan", "plane coord = 'nan' is not a number"),
+        fix(f"{WALL} 300 plane ylo 1e400", "plane coord = 1e400",
+            "beyond the range of a double")]),
+    Row("fix sdpd/melt/wall", "kappa", "power/(length temperature)",
+        "finite number > 0, only with plane; at most once", "a perfect conductor", [
+            fix(f"{WALL} 300 plane ylo 0 kappa 0", "kappa = 0", "must be > 0"),
+            fix(f"{WALL} 300 plane ylo 0 kappa", "kappa needs a value"),
+            fix(f"{WALL} 300 kappa 237", "kappa is a keyword of plane walls"),
+            fix(f"{WALL} 300 plane ylo 0 kappa 1 kappa 2", "kappa is given twice"),
+            fix(f"{WALL} 300 colour red", "unknown keyword 'colour'")]),
+    Row("fix sdpd/melt/surface", "h_c", "power/(area temperature)", "finite number >= 0",
+        "required", [
+            fix(f"{SURF} -1 300", "h_c = -1", "must be >= 0"),
+            fix(f"{SURF} 10", "expected h_c T_air"),
+            fix(f"{SURF} 10 300 5", "expected h_c T_air")]),
+    Row("fix sdpd/melt/surface", "T_air", "temperature", "finite number > 0", "required", [
+        fix(f"{SURF} 10 0", "T_air = 0", "must be > 0"),
+        fix(f"{SURF} 10 -inf", "T_air = '-inf' is not a number")]),
+    # ------------------------------------------------------------------ computes, command
+    Row("compute sdpd/melt/atom", "values", "",
+        "zero or more of entropy, temperature, pressure, number_density, density, energy, "
+        "phase, melt_fraction; each at most once", "all eight", [
+            Bad(PAIR + ["compute a all sdpd/melt/atom colour"],
+                ["compute sdpd/melt/atom", "unknown value 'colour'"]),
+            Bad(PAIR + ["compute a all sdpd/melt/atom entropy phase entropy"],
+                ["compute sdpd/melt/atom", "value 'entropy' is given twice"])]),
+    Row("compute sdpd/melt/energy", "(none)", "", "no arguments", "", [
+        Bad(PAIR + ["compute e all sdpd/melt/energy all"],
+            ["compute sdpd/melt/energy", "takes no arguments"])]),
+    Row("compute sdpd/melt/dt", "(none)", "", "no arguments", "", [
+        Bad(PAIR + ["compute d all sdpd/melt/dt 1"],
+            ["compute sdpd/melt/dt", "takes no arguments"])]),
+    Row("sdpd/melt/temperature", "group-ID", "", "an existing group", "required", [
+        Bad(PAIR + ["sdpd/melt/temperature nogroup 300"],
+            ["sdpd/melt/temperature", "group 'nogroup' does not exist"]),
+        Bad(PAIR + ["sdpd/melt/temperature all"],
+            ["sdpd/melt/temperature", "expected group-ID T"])]),
+    Row("sdpd/melt/temperature", "T", "temperature",
+        "finite number > 0; at most T_m for the solid type of a fix sdpd/melt/phase", "required", [
+            Bad(PAIR + ["sdpd/melt/temperature all -4"],
+                ["sdpd/melt/temperature", "T = -4", "must be > 0"]),
+            Bad(PAIR + ["sdpd/melt/temperature all inf"],
+                ["sdpd/melt/temperature", "T = 'inf' is not a number"]),
+            Bad(PAIR + [f"fix {PHASE} 2 1 273.15 333550", "sdpd/melt/temperature ice 280"],
+                ["sdpd/melt/temperature", "T = 280 is above the melting temperature"])]),
+]
+
+
+def _full_message(log: Path, exc: Exception) -> str:
+    """The Python module cuts messages at 100 characters; the log file has the whole line."""
+    lines = [ln for ln in log.read_text(errors="replace").splitlines() if ln.startswith("ERROR")]
+    return lines[-1] if lines else str(exc)
+
+
+def lammps_error(commands: list[str]) -> str:
+    """Run commands after SETUP in a fresh LAMMPS; its error message ('' if none)."""
+    fd, name = tempfile.mkstemp(suffix=".log")
+    os.close(fd)
+    log = Path(name)
+    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
+    try:
+        lmp.commands_string(SETUP)
+        for cmd in commands:
+            lmp.command(cmd)
+    except Exception as exc:    # the lammps module raises on LAMMPS errors
+        lmp.close()
+        return _full_message(log, exc)
+    finally:
+        lmp.close()
+        log.unlink(missing_ok=True)
+    return ""
+
+
+def doc_rows(text: str) -> list[list[str]]:
+    """The rows of the list-table of doc/arguments.rst (header row included)."""
+    rows: list[list[str]] = []
+    in_table = False
+    for line in text.splitlines():
+        if line.startswith(".. list-table::"):
+            in_table = True
+            continue
+        if not in_table:
+            continue
+        if line.startswith("  * -"):
+            rows.append([line[5:].strip()])
+        elif line.startswith("    -"):
+            rows[-1].append(line[5:].strip())
+        elif line.startswith("      ") and rows:
+            rows[-1][-1] = (rows[-1][-1] + " " + line.strip()).strip()
+        elif line and not line.startswith("  :"):
+            break
+    return rows
+
+
+def test_table_matches_doc() -> None:
+    rows = doc_rows(DOC.read_text())
+    assert rows[0] == ["Command", "Argument", "Units", "Accepted (as checked)", "Default"]
+    assert rows[1:] == [r.cells() for r in ROWS]
+
+
+def test_every_style_has_rows() -> None:
+    plugin = (Path(__file__).resolve().parents[1] / "src" / "sdpdmeltplugin.cpp").read_text()
+    styles = re.findall(r'add\(reg, lmp, handle, "(\w+)", "([\w/]+)"', plugin)
+    assert len(styles) == 9
+    commands = {r.command for r in ROWS}
+    for kind, name in styles:
+        expected = {"pair": f"pair_style {name}", "command": name}.get(kind, f"{kind} {name}")
+        assert expected in commands, f"{kind} {name} has no row in doc/arguments.rst"
+    assert "pair_coeff (sdpd/melt)" in commands
+
+
+@pytest.mark.parametrize("row", ROWS, ids=[f"{r.command}:{r.argument}" for r in ROWS])
+def test_out_of_range_names_the_argument(row: Row) -> None:
+    assert row.bad, "every row needs at least one bad input"
+    for bad in row.bad:
+        msg = lammps_error(bad.commands)
+        assert msg, f"no error for {bad.commands}"
+        for text in bad.expect:
+            assert text in msg, f"{text!r} not in {msg!r} (commands {bad.commands})"
+
+
+def test_good_values_run() -> None:
+    """The defaults and the good values of the bad cases above run (one step)."""
+    msg = lammps_error(PAIR + [NVE, f"fix {PHASE} 2 1 273.15 333550 threshold seed body pinned",
+                               f"fix {SURF} 10 300", "compute a all sdpd/melt/atom entropy",
+                               "compute e all sdpd/melt/energy", "compute d all sdpd/melt/dt",
+                               "sdpd/melt/temperature liquid 300",
+                               "sdpd/melt/temperature ice 270", "timestep 1e-9", "run 1"])
+    assert msg == ""
