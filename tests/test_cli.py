@@ -333,3 +333,100 @@ def test_module_missing_deck_no_traceback(tmp_path: Path) -> None:
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2
     assert proc.stderr.startswith("sdpdmelt: error: ") and proc.stderr.count("\n") == 1
+
+
+# --------------------------------------------------------------------------- bad input: one line
+
+def _bad_input_files(tmp: Path) -> None:
+    """The files the bad-input cases below name."""
+    deck = TINY.resolve()
+    (tmp / "bad.toml").write_text("[sweep\ndeck = \n")
+    (tmp / "nodeck.toml").write_text("[sweep]\nworkers = 1\n[parameters]\nx = [1, 2]\n")
+    (tmp / "wrongdeck.toml").write_text(f'[sweep]\ndeck = "{tmp / "none.lmp"}"\n'
+                                        "[parameters]\nx = [1, 2]\n")
+    (tmp / "badrange.toml").write_text(f'[sweep]\ndeck = "{deck}"\n'
+                                       "[parameters]\nx = {start = 1, stop = 2, num = -3}\n")
+    (tmp / "badworkers.toml").write_text(f'[sweep]\ndeck = "{deck}"\nworkers = "two"\n'
+                                         "[parameters]\nx = [1, 2]\n")
+    (tmp / "latin1.toml").write_bytes(b"[sweep]\ndeck = \"caf\xe9.lmp\"\n")
+    for name, text in [("badjson", "{bad"), ("listjson", "[1, 2]"),
+                       ("runsjson", '{"parameters": {"x": [1]}, "runs": [{"run": 5}]}')]:
+        (tmp / name).mkdir()
+        (tmp / name / "sweep.json").write_text(text)
+    (tmp / "binlog").mkdir()
+    (tmp / "binlog" / "log.lammps").write_bytes(bytes(range(256)) * 8)
+    (tmp / "thermo").mkdir()
+    (tmp / "thermo" / "log.lammps").write_text(SYNTHETIC_LOG)
+
+
+BAD_CLI = [
+    # (arguments; {tmp} is the test's folder, {tiny} the tiny deck), text the message must contain
+    (["run", "{tmp}/missing.lmp"], "deck not found: {tmp}/missing.lmp"),
+    (["run", "{tmp}"], "deck not found"),
+    (["run", "{tiny}", "--workdir", "{tmp}/nodir"], "working directory not found"),
+    # a missing deck: should the --np check regress, nothing starts 100000 ranks
+    (["run", "{tmp}/missing.lmp", "--np", "0"], "--np must be >= 1"),
+    (["run", "{tmp}/missing.lmp", "--np", "two"], "argument --np: invalid int value"),
+    (["run", "{tmp}/missing.lmp", "--np", "100000"], "ranks per core"),
+    (["run", "{tiny}", "--timeout", "soon"], "argument --timeout"),
+    (["run", "{tiny}", "-v", "x"], "argument -v/--var"),
+    (["sweep", "{tmp}/missing.toml"], "config file not found"),
+    (["sweep", "{tmp}/bad.toml"], "TOML syntax error"),
+    (["sweep", "{tmp}/nodeck.toml"], "deck is missing"),
+    (["sweep", "{tmp}/wrongdeck.toml"], "deck not found"),
+    (["sweep", "{tmp}/badrange.toml"], "num must be an integer >= 1"),
+    (["sweep", "{tmp}/badworkers.toml"], "workers has the wrong type"),
+    (["sweep", "{tmp}/latin1.toml"], "cannot read"),
+    (["sweep", "{tmp}/bad.toml", "--workers", "0"], "--workers must be >= 1"),
+    (["sweep", "{tmp}/bad.toml", "--print-command"], "--print-command needs --partitions"),
+    (["plot", "{tmp}/nodir"], "does not exist"),
+    (["plot", "{tmp}/badjson"], "cannot read"),
+    (["plot", "{tmp}/listjson"], "is not a sweep description"),
+    (["plot", "{tmp}/runsjson"], "is not a sweep description"),
+    (["plot", "{tmp}/binlog"], "no thermo output"),
+    (["plot", "{tmp}/thermo", "--out", "/dev/null/plots"], "Not a directory: /dev/null/plots"),
+    (["plot", "{tmp}/thermo", "--quantity", "x"], "no thermo column 'x' (it has Step, Temp"),
+    (["plot", "{tmp}/thermo", "--x", "T"], "--x is for sweep folders"),
+    (["validate", "--case", "bogus", "--no-progress"], "unknown validation case 'bogus'"),
+    (["validate", "--np", "0"], "--np must be >= 1"),
+    (["info", "extra"], "unrecognized arguments: extra"),
+    (["frobnicate"], "invalid choice: 'frobnicate'"),
+]
+
+
+@pytest.fixture(scope="module")
+def bad_input_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    tmp = tmp_path_factory.mktemp("cli_bad")
+    _bad_input_files(tmp)
+    return tmp
+
+
+@pytest.mark.parametrize("argv,expect", BAD_CLI, ids=[" ".join(a) for a, _ in BAD_CLI])
+def test_bad_input_one_line_no_traceback(argv: list[str], expect: str, bad_input_dir: Path) -> None:
+    """The CLI as a user runs it (a subprocess): one error line on stderr, exit code 2."""
+    fill = {"tmp": str(bad_input_dir), "tiny": str(TINY)}
+    proc = subprocess.run([sys.executable, "-m", "sdpdmelt", *[a.format(**fill) for a in argv]],
+                          capture_output=True, text=True, timeout=120, cwd=bad_input_dir,
+                          stdin=subprocess.DEVNULL)
+    assert "Traceback" not in proc.stderr, proc.stderr
+    assert proc.returncode == 2, (proc.returncode, proc.stderr)
+    assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("sdpdmelt: error: "), proc.stderr
+    assert expect.format(**fill) in proc.stderr
+
+
+def test_main_catches_os_and_value_errors(monkeypatch: pytest.MonkeyPatch,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    """OSError, KeyError and ValueError from a handler become one line and exit code 2."""
+    for exc, text in [(PermissionError(13, "Permission denied", "/x/log.lammps"),
+                       "Permission denied: /x/log.lammps"),
+                      (IsADirectoryError(21, "Is a directory", "/x"), "Is a directory: /x"),
+                      (KeyError("runs"), "missing entry 'runs'"),
+                      (ValueError("could not convert string to float: 'abc'"), "'abc'"),
+                      (UnicodeDecodeError("utf-8", b"\xff", 0, 1, "invalid start byte"),
+                       "invalid start byte")]:
+        def boom(args: object, exc: BaseException = exc) -> int:
+            raise exc
+        monkeypatch.setitem(cli.COMMANDS, "info", ("", lambda p: None, boom))
+        assert cli.main(["info"]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and err.startswith("sdpdmelt: error: ") and text in err, err

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import subprocess
 import sys
 import warnings
@@ -30,6 +31,28 @@ class _Parser(argparse.ArgumentParser):
 
 def _fail(message: str) -> None:
     print(f"{PROG}: error: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+def _os_message(exc: OSError) -> str:
+    """'Permission denied: PATH' rather than '[Errno 13] Permission denied: 'PATH''."""
+    what = exc.strerror or str(exc) or type(exc).__name__
+    if exc.filename is None:
+        return what
+    where = str(exc.filename) + (f" -> {exc.filename2}" if exc.filename2 is not None else "")
+    return f"{what}: {where}"
+
+
+#: more MPI ranks per core than this is a typo, not a run (mpirun would start them all)
+MAX_RANKS_PER_CORE = 16
+
+
+def _check_np(np: int) -> None:
+    if np < 1:
+        raise UsageError(f"--np must be >= 1, got {np}")
+    cores = os.cpu_count() or 1
+    if np > MAX_RANKS_PER_CORE * cores:
+        raise UsageError(f"--np {np} is more than {MAX_RANKS_PER_CORE} ranks per core on this "
+                         f"machine ({cores} cores); use at most {MAX_RANKS_PER_CORE * cores}")
 
 
 @contextmanager
@@ -62,8 +85,7 @@ def _add_run(p: argparse.ArgumentParser) -> None:
 def _cmd_run(args: argparse.Namespace) -> int:
     from .runner import run
 
-    if args.np < 1:
-        raise UsageError(f"--np must be >= 1, got {args.np}")
+    _check_np(args.np)
     result = run(
         args.deck, np=args.np, variables=dict(args.var), workdir=args.workdir,
         log=args.log, progress=not args.no_progress, timeout=args.timeout,
@@ -123,7 +145,8 @@ def _add_plot(p: argparse.ArgumentParser) -> None:
     p.add_argument("--x", action="append", default=[], metavar="PARAM",
                    help="sweep: the parameter on the x axis (repeatable; default: each)")
     p.add_argument("--quantity", action="append", default=[], metavar="NAME",
-                   help="sweep: a quantity to plot (repeatable; default: all numeric ones)")
+                   help="sweep: a quantity to plot; run folder: a thermo column (repeatable; "
+                        "default: all numeric ones)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -139,7 +162,10 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     elif args.dir.is_dir() and not (args.dir / SCENE_FILE).is_file() and _has_log(args.dir):
         from .sweepplot import plot_run_thermo
 
-        paths = [plot_run_thermo(args.dir, args.out)]
+        if args.x:
+            raise UsageError("--x is for sweep folders (with sweep.json); a run folder's "
+                             "thermo columns are plotted against time or step")
+        paths = [plot_run_thermo(args.dir, args.out, columns=args.quantity or None)]
     else:
         if args.x or args.quantity:
             raise UsageError("--x and --quantity are for sweep folders (with sweep.json)")
@@ -235,8 +261,7 @@ def _add_validate(p: argparse.ArgumentParser) -> None:
 def _cmd_validate(args: argparse.Namespace) -> int:
     from .validation import validate
 
-    if args.np < 1:
-        raise UsageError(f"--np must be >= 1, got {args.np}")
+    _check_np(args.np)
     check_built()
     report = validate(args.out, quick=args.quick, names=args.case, np=args.np,
                       progress=not args.no_progress, anchors=not args.no_anchors)
@@ -280,7 +305,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns 0 on success, 1 when LAMMPS fails, 2 on other errors."""
+    """Entry point; returns 0 on success, 1 when LAMMPS fails, 2 on other errors.
+
+    Bad input (arguments, files, configurations) gives one ``sdpdmelt: error: ...`` line on
+    stderr, never a traceback."""
     parser = build_parser()
     try:
         args = parser.parse_args(list(argv) if argv is not None else None)
@@ -292,11 +320,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     except LammpsError as exc:
         _fail(str(exc))
         return 1
-    except FileNotFoundError as exc:
-        _fail(str(exc) if exc.filename is None else f"{exc.strerror or 'not found'}: {exc.filename}")
-        return 2
     except SdpdMeltError as exc:
         _fail(str(exc))
+        return 2
+    except OSError as exc:    # a missing, unreadable or unwritable file or folder
+        _fail(_os_message(exc))
+        return 2
+    except KeyError as exc:    # an entry missing from a user's file
+        _fail(f"missing entry {exc.args[0]!r}" if exc.args else "missing entry")
+        return 2
+    except ValueError as exc:    # bad values in a user's file (JSON, TOML, numbers, text encoding)
+        _fail(str(exc) or type(exc).__name__)
         return 2
     except KeyboardInterrupt:
         _fail("interrupted")

@@ -1441,8 +1441,14 @@ def load_sweep(folder: str | Path) -> tuple[dict[str, Any], list[dict[str, Any]]
         meta = json.loads(meta_path.read_text())
     except (OSError, ValueError) as exc:
         raise SdpdMeltError(f"cannot read {meta_path}: {exc}") from None
+    runs = meta.get("runs", []) if isinstance(meta, dict) else None
+    if not (isinstance(runs, list) and all(isinstance(r, dict) and isinstance(r.get("run"), str)
+                                           for r in runs)
+            and isinstance(meta.get("parameters") or {}, dict)):
+        raise SdpdMeltError(f"{meta_path} is not a sweep description (a JSON object with "
+                            f"'parameters' and a list of 'runs', as sdpdmelt sweep writes it)")
     results = []
-    for run_entry in meta.get("runs", []):
+    for run_entry in runs:
         res = read_result(folder / RUNS_DIR / run_entry["run"])
         results.append(res if res is not None else {**run_entry, "status": STATUS_PENDING})
     return meta, results

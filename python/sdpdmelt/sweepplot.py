@@ -231,6 +231,10 @@ def plot_run_thermo(run_dir: str | Path, out: str | Path | None = None,
         raise SdpdMeltError(f"{log}: no thermo output")
     xname = "Time" if all("Time" in b for b in blocks) else "Step"
     names = [c for c in blocks[-1] if c not in SKIP_THERMO] if columns is None else list(columns)
+    unknown = [c for c in names if not any(c in b for b in blocks)]
+    if unknown:
+        raise SdpdMeltError(f"{log}: no thermo column {', '.join(map(repr, unknown))} (it has "
+                            f"{', '.join(blocks[-1])})")
     names = [c for c in names if all(c in b for b in blocks if xname in b)][:MAX_PANELS]
     if not names:
         raise SdpdMeltError(f"{log}: no thermo column to plot")
