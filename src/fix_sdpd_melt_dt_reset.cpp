@@ -14,10 +14,14 @@
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
+#include "sdpd_args.h"
+
 #include <cmath>
 #include <string>
 
 using namespace LAMMPS_NS;
+using SDPDMelt::parse_integer;
+using SDPDMelt::parse_number;
 using namespace FixConst;
 
 FixSDPDMeltDtReset::FixSDPDMeltDtReset(LAMMPS *lmp, int narg, char **arg) :
@@ -27,17 +31,23 @@ FixSDPDMeltDtReset::FixSDPDMeltDtReset(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 5)
     error->all(FLERR, "fix {}: expected N safety [min DT] [max DT] (got {} arguments)", style,
                narg - 3);
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  const std::string where = std::string("fix ") + style;
+  nevery = parse_integer(FLERR, lmp, where.c_str(), "N", arg[3], "steps, >= 1");
   if (nevery < 1) error->all(FLERR, "fix {}: N must be >= 1 steps (got {})", style, arg[3]);
-  safety = utils::numeric(FLERR, arg[4], false, lmp);
+  safety = parse_number(FLERR, lmp, where.c_str(), "safety", arg[4], "in (0, 1]");
   if (!(safety > 0.0 && safety <= 1.0))
     error->all(FLERR, "fix {}: safety must be in (0, 1] (got {})", style, arg[4]);
+  bool min_given = false, max_given = false;
   for (int iarg = 5; iarg < narg; iarg += 2) {
     const std::string kw = arg[iarg];
     if (kw != "min" && kw != "max")
       error->all(FLERR, "fix {}: unknown keyword {} (accepted: min, max)", style, kw);
     if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword {} needs a value", style, kw);
-    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if ((kw == "min" && min_given) || (kw == "max" && max_given))
+      error->all(FLERR, "fix {}: keyword {} is given twice", style, kw);
+    (kw == "min" ? min_given : max_given) = true;
+    const double value = parse_number(FLERR, lmp, where.c_str(), kw.c_str(), arg[iarg + 1],
+                                      "a time step > 0");
     if (!(value > 0.0) || !std::isfinite(value))
       error->all(FLERR, "fix {}: {} must be a finite time step > 0 (got {})", style, kw,
                  arg[iarg + 1]);

@@ -17,11 +17,16 @@
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
+#include "sdpd_args.h"
+
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
+using SDPDMelt::parse_integer;
+using SDPDMelt::parse_number;
 using namespace FixConst;
 
 // Default hard bounds: the run stops when the time step exceeds a stable limit by more than
@@ -38,6 +43,8 @@ FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
     check_every(100), nancheck(true), warned{false, false, false, false}, last_limit(HUGE_VAL),
     adaptive(false), dt_last_kick(0.0)
 {
+  const std::string where = std::string("fix ") + style;
+  std::vector<std::string> given;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string kw = arg[iarg];
     int which = -1;    // hard/<limit>: one limit's factor
@@ -49,6 +56,9 @@ FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
                  "hard/viscous, hard/thermal, hard/force, every, nancheck)",
                  style, kw);
     if (iarg + 1 >= narg) error->all(FLERR, "fix {}: keyword {} needs a value", style, kw);
+    for (const auto &g : given)
+      if (g == kw) error->all(FLERR, "fix {}: keyword {} is given twice", style, kw);
+    given.push_back(kw);
     const std::string val = arg[iarg + 1];
     if (kw == "dtcheck") {
       if (val == "error")
@@ -60,18 +70,22 @@ FixSDPDMeltNVE::FixSDPDMeltNVE(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "fix {}: dtcheck must be error, warn or no (got {})", style, val);
     } else if (kw == "hard" || which >= 0) {
-      const double factor = utils::numeric(FLERR, val, false, lmp);
+      const double factor =
+          parse_number(FLERR, lmp, where.c_str(), kw.c_str(), val.c_str(), "a factor >= 1");
       if (!(factor >= 1.0) || !std::isfinite(factor))
         error->all(FLERR, "fix {}: {} must be a finite factor >= 1 (got {})", style, kw, val);
       for (int k = 0; k < 4; k++)
         if (which < 0 || which == k) hard[k] = factor;
     } else if (kw == "every") {
-      check_every = utils::inumeric(FLERR, val, false, lmp);
+      check_every = parse_integer(FLERR, lmp, where.c_str(), "every", val.c_str(),
+                                  ">= 0 steps; 0: set-up only");
       if (check_every < 0)
         error->all(FLERR, "fix {}: every must be >= 0 steps (0: set-up only; got {})", style,
                    val);
     } else {
-      nancheck = utils::logical(FLERR, val, false, lmp) == 1;
+      if (val != "yes" && val != "no")
+        error->all(FLERR, "fix {}: nancheck must be yes or no (got {})", style, val);
+      nancheck = val == "yes";
     }
   }
   dynamic_group_allow = 1;
