@@ -80,8 +80,8 @@ bool yes_no(const char *style, const char *key, const char *value, Error *error)
 PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
     Pair(lmp), mat(nullptr), mat_set(nullptr), cut(nullptr), cut_set(nullptr),
     kern(nullptr), acoef(nullptr), bcoef(nullptr), kappa_ij(nullptr), noise_perp(nullptr),
-    noise_par(nullptr), nmax(0), numdens(nullptr),
-    temp(nullptr), press(nullptr), heat(nullptr), fnc(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
+    noise_par(nullptr), nmax(0), numdens(nullptr), temp(nullptr), press(nullptr), heat(nullptr),
+    inv_dens(nullptr), press_d2(nullptr), fnc(nullptr), entropy_index(-1), comm_stage(STAGE_STATE),
     state_valid(false), state_nlocal(-1), reproducible_flag(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sdpd_melt);
@@ -104,6 +104,8 @@ PairSDPDMelt::PairSDPDMelt(LAMMPS *lmp) :
 PairSDPDMelt::~PairSDPDMelt()
 {
   if (copymode) return;
+  memory->destroy(inv_dens);
+  memory->destroy(press_d2);
   memory->destroy(numdens);
   memory->destroy(temp);
   memory->destroy(press);
@@ -608,6 +610,10 @@ void PairSDPDMelt::grow_peratom()
   memory->destroy(press);
   memory->destroy(heat);
   memory->destroy(fnc);
+  memory->destroy(inv_dens);
+  memory->destroy(press_d2);
+  memory->create(inv_dens, nmax, "pair:inv_dens");
+  memory->create(press_d2, nmax, "pair:press_d2");
   memory->create(numdens, nmax, "pair:numdens");
   memory->create(temp, nmax, "pair:temp");
   memory->create(press, nmax, "pair:press");
@@ -634,6 +640,7 @@ void PairSDPDMelt::compute(int eflag, int vflag)
   compute_thermo_state();
   comm_stage = STAGE_STATE;
   comm->forward_comm(this);
+  prepare_pair_state();
 
   // forces and heat rates
   clear_peratom(nclear);
@@ -655,6 +662,17 @@ void PairSDPDMelt::compute(int eflag, int vflag)
   if (vflag_fdotr) virial_fdotr_compute();
   state_valid = true;
   state_nlocal = atom->nlocal;
+}
+
+// 1/d and P/d^2 of owned and ghost atoms: two divisions per atom instead of per pair.
+void PairSDPDMelt::prepare_pair_state()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    const double inv = numdens[i] > 0.0 ? 1.0 / numdens[i] : 0.0;    // 0: not ours (hybrid)
+    inv_dens[i] = inv;
+    press_d2[i] = press[i] * inv * inv;
+  }
 }
 
 void PairSDPDMelt::clear_peratom(int n)
@@ -910,5 +928,5 @@ void *PairSDPDMelt::extract(const char *name, int &dim)
 
 double PairSDPDMelt::memory_usage()
 {
-  return Pair::memory_usage() + 7.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + 9.0 * nmax * sizeof(double);
 }

@@ -140,6 +140,7 @@ class PairSDPDMelt : public Pair {
   // per atom (owned + ghost)
   int nmax;
   double *numdens, *temp, *press, *heat;
+  double *inv_dens, *press_d2;    // 1/d and P/d^2 (owned + ghost), for the pair loop
   double **fnc;
   int entropy_index;
   enum { STAGE_DENSITY, STAGE_STATE, STAGE_HEAT };
@@ -187,6 +188,7 @@ class PairSDPDMelt : public Pair {
   // the steps of compute() around the loops
   void sort_neighbors_by_tag();
   void clear_peratom(int n);
+  void prepare_pair_state();
   void finish_density();
 
   void allocate();

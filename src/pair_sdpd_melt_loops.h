@@ -141,8 +141,8 @@ void PairSDPDMelt::pair_range(int iifrom, int iito, const LoopOut &out, LoopScra
     const int itype = type[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double vxi = v[i][0], vyi = v[i][1], vzi = DIM == 3 ? v[i][2] : 0.0;
-    const double di = numdens[i], Ti = temp[i];
-    const double Pi_d2 = press[i] / (di * di);
+    const double inv_di = inv_dens[i], Ti = temp[i];
+    const double Pi_d2 = press_d2[i];
     const double *const cutsqi = cutsq[itype];
     const KernelCoeffs *const kerni = kern[itype];
     const double *const acoefi = acoef[itype];
@@ -201,8 +201,8 @@ void PairSDPDMelt::pair_range(int iifrom, int iito, const LoopOut &out, LoopScra
       const double r = std::sqrt(rsq);
       const double inv_r = 1.0 / r;
       const double F = kernel_f<KERNEL>(r, kerni[jtype]);
-      const double dj = numdens[j], Tj = temp[j];
-      const double Fdd = F / (di * dj);
+      const double Tj = temp[j];
+      const double Fdd = F * inv_di * inv_dens[j];
       const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
       const double dvz = DIM == 3 ? vzi - v[j][2] : 0.0;
       const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
@@ -210,7 +210,7 @@ void PairSDPDMelt::pair_range(int iifrom, int iito, const LoopOut &out, LoopScra
       const double vv = dvx * dvx + dvy * dvy + dvz * dvz;
 
       // conservative (eq. 4) and dissipative (eq. 5) forces
-      const double fcons = (Pi_d2 + press[j] / (dj * dj)) * F;
+      const double fcons = (Pi_d2 + press_d2[j]) * F;
       const double a = acoefi[jtype] * Fdd, b = bcoefi[jtype] * Fdd;
       double gx = -a * dvx - b * ev * ex;
       double gy = -a * dvy - b * ev * ey;

@@ -91,6 +91,7 @@ void PairSDPDMeltOMP::compute(int eflag, int vflag)
   compute_thermo_state(false);
   comm_stage = STAGE_STATE;
   comm->forward_comm(this);
+  prepare_pair_state();
 
   // ---- forces and heat rates
   if (full) clear_peratom(nlocal);
