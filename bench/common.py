@@ -159,7 +159,9 @@ def parse_log(text: str, steps: int | None = None) -> dict[str, Any]:
     loop_s, nprocs, nsteps, natoms = loops[-1]
     if steps is not None and int(nsteps) != steps:
         raise RuntimeError(f"timed run has {nsteps} steps, expected {steps}")
-    threads = re.findall(r"with \d+ MPI tasks x (\d+|no) OpenMP threads", text)
+    # "on N procs" counts MPI tasks x OpenMP threads; the tasks come from the CPU-use line
+    tasks_threads = re.findall(r"with (\d+) MPI tasks x (\d+|no) OpenMP threads", text)
+    threads = [t for _, t in tasks_threads]
     pair = re.findall(r"^Pair\s*\|\s*" + FLOAT + r"\s*\|\s*" + FLOAT, text, re.M)
     neigh = re.findall(r"^Total # of neighbors = (\d+)", text, re.M)
     ave = re.findall(r"^Ave neighs/atom = " + FLOAT, text, re.M)
@@ -176,7 +178,7 @@ def parse_log(text: str, steps: int | None = None) -> dict[str, Any]:
     return {
         "loop_s": float(loop_s),
         "pair_s": float(pair[-1][1]),   # avg column over ranks
-        "nprocs": int(nprocs),
+        "nprocs": int(tasks_threads[-1][0]) if tasks_threads else int(nprocs),
         "omp_threads": (1 if threads[-1] == "no" else int(threads[-1])) if threads else 1,
         "steps": int(nsteps),
         "natoms": int(natoms),

@@ -328,6 +328,44 @@ def test_run_timeout(tmp_path: Path) -> None:
         run(deck, timeout=1.0)
 
 
+@needs_lammps
+def test_sigterm_stops_the_mpirun_it_started(tmp_path: Path) -> None:
+    # kill / timeout send SIGTERM to sdpdmelt only: mpirun runs in its own session and must be
+    # stopped by sdpdmelt, or it would run on, orphaned
+    import os
+    import signal
+    import time
+
+    deck = tmp_path / "in.long"
+    deck.write_text(TINY.read_text().replace("run             50", "run 100000000"))
+    log = tmp_path / "long.log"
+    proc = subprocess.Popen([sys.executable, "-m", "sdpdmelt", "run", str(deck), "--np", "2",
+                             "--workdir", str(tmp_path), "--log", str(log), "--no-progress"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not (log.exists() and "Step" in log.read_text(errors="replace")):
+        assert proc.poll() is None and time.monotonic() < deadline, "the run did not start"
+        time.sleep(0.05)
+
+    def ranks() -> list[str]:
+        ps = subprocess.run(["ps", "-eo", "pid,args"], capture_output=True, text=True).stdout
+        return [ln for ln in ps.splitlines() if str(log) in ln and "sdpdmelt" not in ln]
+
+    assert ranks(), "no mpirun/lmp process of the run found"
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signal.SIGTERM
+    assert err.count("\n") == 1 and "terminated by signal" in err and "Traceback" not in err
+    for _ in range(100):    # the ranks are gone within seconds
+        if not ranks():
+            break
+        time.sleep(0.1)
+    left = ranks()
+    for line in left:    # do not leave them running if the test fails
+        os.kill(int(line.split()[0]), signal.SIGKILL)
+    assert not left, left
+
+
 def test_module_missing_deck_no_traceback(tmp_path: Path) -> None:
     proc = subprocess.run([sys.executable, "-m", "sdpdmelt", "run", str(tmp_path / "nope.lmp")],
                           capture_output=True, text=True, timeout=60)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import warnings
@@ -304,12 +305,31 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(BaseException):
+    """SIGTERM or SIGHUP arrived: unwinds like Ctrl-C, so that a running mpirun is killed."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _on_signal(signum: int, _frame: object) -> NoReturn:
+    raise Terminated(signum)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns 0 on success, 1 when LAMMPS fails, 2 on other errors.
 
     Bad input (arguments, files, configurations) gives one ``sdpdmelt: error: ...`` line on
-    stderr, never a traceback."""
+    stderr, never a traceback.  SIGTERM and SIGHUP (``kill``, ``timeout``, a closed terminal)
+    stop the LAMMPS run this command started (mpirun runs in its own session and would not
+    get them) and exit with 128 + the signal number."""
     parser = build_parser()
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        try:
+            signal.signal(sig, _on_signal)
+        except ValueError:    # not the main thread (an embedding program): leave it alone
+            pass
     try:
         args = parser.parse_args(list(argv) if argv is not None else None)
         if args.command is None:
@@ -335,6 +355,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         _fail("interrupted")
         return 130
+    except Terminated as exc:
+        _fail(f"terminated by signal {exc.signum} ({signal.Signals(exc.signum).name})")
+        return 128 + exc.signum
 
 
 if __name__ == "__main__":
