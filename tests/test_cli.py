@@ -339,9 +339,13 @@ def test_sigterm_stops_the_mpirun_it_started(tmp_path: Path) -> None:
     deck = tmp_path / "in.long"
     deck.write_text(TINY.read_text().replace("run             50", "run 100000000"))
     log = tmp_path / "long.log"
+    # env=os.environ: Python's copy of the environment, without the OpenMPI singleton variables
+    # that an in-process LAMMPS of another test leaves in the C environment (they make a child
+    # mpirun fail)
     proc = subprocess.Popen([sys.executable, "-m", "sdpdmelt", "run", str(deck), "--np", "2",
                              "--workdir", str(tmp_path), "--log", str(log), "--no-progress"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            env=dict(os.environ))
     deadline = time.monotonic() + 120
     while not (log.exists() and "Step" in log.read_text(errors="replace")):
         assert proc.poll() is None and time.monotonic() < deadline, "the run did not start"

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from conftest import DECKS, RunDeck, last_frame
+from sdpdmelt.paths import run_env
 from sdpdmelt.runner import build_command
 
 COLUMNS = ("xu", "yu", "zu", "vx", "vy", "vz", "c_st[1]")
@@ -40,7 +41,9 @@ def test_kill9_resume_is_bitwise_on_two_ranks(run_deck: RunDeck, tmp_path: Path)
     cmd = build_command(DECKS / "box.lmp", log, np=2,
                         variables={k: str(v) for k, v in long_run.items()})
     out = (work / "mpirun.out").open("w")
-    proc = subprocess.Popen(cmd, cwd=work, stdout=out, stderr=subprocess.STDOUT,
+    # env: the clean environment of sdpdmelt's runner (an in-process LAMMPS of another test
+    # leaves OpenMPI singleton variables in the C environment, which make a child mpirun fail)
+    proc = subprocess.Popen(cmd, cwd=work, env=run_env(), stdout=out, stderr=subprocess.STDOUT,
                             start_new_session=True)
     try:
         deadline = time.monotonic() + 300

@@ -208,7 +208,8 @@ def test_adaptive_dt_every_n_steps_and_clamps() -> None:
 
 def test_adaptive_dt_restart_continues_exactly(tmp_path: Path) -> None:
     # 73 steps in one run == 33 steps, restart file, 40 steps (N = 5: the reset schedule and
-    # the kick state carry over)
+    # the kick state carry over); reproducible yes: the sums do not depend on the atom order,
+    # which the restart changes, so time, dt and positions are bitwise the same
     def final(commands: str) -> tuple[np.ndarray, float, float]:
         out = {}
 
@@ -222,8 +223,8 @@ def test_adaptive_dt_restart_continues_exactly(tmp_path: Path) -> None:
 
     restart = tmp_path / "a.restart"
     fixes = "fix g all gravity 1000 vector 1 0 0\nfix adapt all sdpd/melt/dt/reset 5 0.5\n"
-    xa, ta, dta = final(box(nsteps=0) + fixes + "run 73")
-    r = run_lammps(box(nsteps=0) + fixes + f"run 33\nwrite_restart {restart}")
+    xa, ta, dta = final(box(nsteps=0, reproducible="yes") + fixes + "run 73")
+    r = run_lammps(box(nsteps=0, reproducible="yes") + fixes + f"run 33\nwrite_restart {restart}")
     assert not r.error, r.error
     xb, tb, dtb = final(f"read_restart {restart}\nneighbor 3e-5 bin\n"
                         "neigh_modify every 1 delay 0 check yes\n"
@@ -231,7 +232,10 @@ def test_adaptive_dt_restart_continues_exactly(tmp_path: Path) -> None:
     assert (tb, dtb) == (ta, dta)
     d = xa - xb
     d -= 1.6e-3 * np.round(d / 1.6e-3)    # periodic images
-    assert np.abs(d).max() < 1e-18    # a few ulp of the 1.6 mm box (wrapping rounds)
+    # write_restart comes after the run, not at a rebuild of the lists: the restarted run wraps
+    # positions into the box at other steps, which rounds them differently (a few ulp of the
+    # 1.6 mm box)
+    assert np.abs(d).max() < 1e-18
 
 
 def test_dt_reset_bad_arguments() -> None:
