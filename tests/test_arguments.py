@@ -6,18 +6,13 @@ with the bad inputs that probe it; test_table_matches_doc keeps the two identica
 """
 from __future__ import annotations
 
-import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
 
-from sdpdmelt.paths import run_env
-
-os.environ.update(run_env())    # LAMMPS_PLUGIN_PATH etc. before the lammps module loads
-from lammps import lammps    # noqa: E402
+from lmp_inprocess import lammps_error as _lammps_error
 
 DOC = Path(__file__).resolve().parents[1] / "doc" / "arguments.rst"
 
@@ -326,29 +321,9 @@ ROWS: list[Row] = [
 ]
 
 
-def _full_message(log: Path, exc: Exception) -> str:
-    """The Python module cuts messages at 100 characters; the log file has the whole line."""
-    lines = [ln for ln in log.read_text(errors="replace").splitlines() if ln.startswith("ERROR")]
-    return lines[-1] if lines else str(exc)
-
-
 def lammps_error(commands: list[str]) -> str:
     """Run commands after SETUP in a fresh LAMMPS; its error message ('' if none)."""
-    fd, name = tempfile.mkstemp(suffix=".log")
-    os.close(fd)
-    log = Path(name)
-    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
-    try:
-        lmp.commands_string(SETUP)
-        for cmd in commands:
-            lmp.command(cmd)
-    except Exception as exc:    # the lammps module raises on LAMMPS errors
-        lmp.close()
-        return _full_message(log, exc)
-    finally:
-        lmp.close()
-        log.unlink(missing_ok=True)
-    return ""
+    return _lammps_error(SETUP, commands)
 
 
 def doc_rows(text: str) -> list[list[str]]:

@@ -1,16 +1,10 @@
 """Bad input stops with a LAMMPS error that names the argument (never a crash or a NaN)."""
 from __future__ import annotations
 
-import os
-import tempfile
-from pathlib import Path
 
 import pytest
 
-from sdpdmelt.paths import run_env
-
-os.environ.update(run_env())    # LAMMPS_PLUGIN_PATH etc. before the lammps module loads
-from lammps import lammps    # noqa: E402
+from lmp_inprocess import lammps, lammps_error as _lammps_error
 
 SETUP = """
 units si
@@ -29,30 +23,11 @@ GOOD_STYLE = "pair_style sdpd/melt 2.5e-6 noise no"
 GOOD_COEFF = "pair_coeff 1 1 rho0 1000 c 1 cv 4186 eta 1e-3 kappa 0.6 T0 300"
 
 
-def _full_message(log: Path, exc: Exception) -> str:
-    """The Python module cuts messages at 100 characters; the log file has the whole line."""
-    lines = [ln for ln in log.read_text(errors="replace").splitlines() if ln.startswith("ERROR")]
-    return lines[-1] if lines else str(exc)
-
-
 def lammps_error(commands: list[str], dim: int = 3, atom_modify: str = "") -> str:
-    """Run commands after a small box set-up; return the LAMMPS error message ('' if none)."""
-    log = Path(tempfile.mkstemp(suffix=".log")[1])
-    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
-    try:
-        setup = SETUP.format(dim=dim, atom_modify=atom_modify,
-                             lattice="sc" if dim == 3 else "sq",
-                             zrange="0 5" if dim == 3 else "-0.5 0.5")
-        lmp.commands_string(setup)
-        for cmd in commands:
-            lmp.command(cmd)
-    except Exception as exc:    # the lammps module raises on LAMMPS errors
-        lmp.close()
-        return _full_message(log, exc)
-    finally:
-        lmp.close()
-        log.unlink(missing_ok=True)
-    return ""
+    """Run commands after SETUP (in dim dimensions) in a fresh LAMMPS; its error ('' if none)."""
+    setup = SETUP.format(dim=dim, atom_modify=atom_modify, lattice="sc" if dim == 3 else "sq",
+                         zrange="0 5" if dim == 3 else "-0.5 0.5")
+    return _lammps_error(setup, commands)
 
 
 CASES = [
