@@ -352,8 +352,8 @@ def test_sigterm_stops_the_mpirun_it_started(tmp_path: Path) -> None:
         time.sleep(0.05)
 
     def ranks() -> list[str]:
-        ps = subprocess.run(["ps", "-eo", "pid,args"], capture_output=True, text=True).stdout
-        return [ln for ln in ps.splitlines() if str(log) in ln and "sdpdmelt" not in ln]
+        ps = subprocess.run(["ps", "-ww", "-eo", "pid,args"], capture_output=True, text=True).stdout
+        return [ln for ln in ps.splitlines() if str(log) in ln and "-m sdpdmelt" not in ln]
 
     assert ranks(), "no mpirun/lmp process of the run found"
     proc.send_signal(signal.SIGTERM)
@@ -366,6 +366,47 @@ def test_sigterm_stops_the_mpirun_it_started(tmp_path: Path) -> None:
         time.sleep(0.1)
     left = ranks()
     for line in left:    # do not leave them running if the test fails
+        os.kill(int(line.split()[0]), signal.SIGKILL)
+    assert not left, left
+
+
+@needs_lammps
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+def test_sigkill_of_sdpdmelt_stops_its_mpirun(tmp_path: Path) -> None:
+    # kill -9 of sdpdmelt cannot be caught: the kernel tells mpirun (PR_SET_PDEATHSIG).  The
+    # run prints nothing after its header (thermo every 1e8 steps): a run that prints would also
+    # stop by itself, on the broken pipe of its output.
+    import os
+    import signal
+    import time
+
+    deck = tmp_path / "in.long"
+    text = TINY.read_text().replace("run             50", "thermo 100000000\nrun 100000000")
+    assert "thermo 100000000" in text
+    deck.write_text(text)
+    log = tmp_path / "long.log"
+    proc = subprocess.Popen([sys.executable, "-m", "sdpdmelt", "run", str(deck), "--np", "2",
+                             "--workdir", str(tmp_path), "--log", str(log), "--no-progress"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=dict(os.environ))
+    def ranks() -> list[str]:
+        ps = subprocess.run(["ps", "-ww", "-eo", "pid,args"], capture_output=True, text=True).stdout
+        return [ln for ln in ps.splitlines() if str(log) in ln and "-m sdpdmelt" not in ln]
+
+    # mpirun and both ranks are up (the log is buffered: it shows nothing yet)
+    deadline = time.monotonic() + 120
+    while len([ln for ln in ranks() if "mpirun" not in ln]) < 2:
+        assert proc.poll() is None and time.monotonic() < deadline, "the run did not start"
+        time.sleep(0.05)
+    time.sleep(1.0)
+    proc.kill()
+    proc.wait(timeout=30)
+    for _ in range(100):
+        if not ranks():
+            break
+        time.sleep(0.1)
+    left = ranks()
+    for line in left:
         os.kill(int(line.split()[0]), signal.SIGKILL)
     assert not left, left
 

@@ -8,6 +8,7 @@ import re
 import shutil
 import signal
 import subprocess
+import sys
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
@@ -257,6 +258,19 @@ def _format_value(value: VarValue) -> str:
     return str(value)
 
 
+def _die_with_parent() -> None:
+    """In the child before exec (Linux): SIGTERM when the process that started it dies, even by
+    SIGKILL, so that mpirun (in its own session, out of reach of the terminal's signals) and
+    its ranks do not run on, orphaned."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGTERM), 0, 0, 0)    # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):    # not Linux: the signal handlers of the CLI remain
+        pass
+
+
 def _kill(proc: subprocess.Popen[str]) -> None:
     """Kill the process group of proc (mpirun and its ranks)."""
     if proc.poll() is not None:
@@ -349,6 +363,7 @@ def run(
             cmd, cwd=workdir, env=run_env(), stdin=subprocess.DEVNULL,
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
             errors="replace", bufsize=1, start_new_session=True,
+            preexec_fn=_die_with_parent if sys.platform.startswith("linux") else None,
         )
     except OSError as exc:
         if bar:
