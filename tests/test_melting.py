@@ -3,8 +3,6 @@ the ice-block scene's energy budget.  Tolerances are stated next to each asserti
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -12,11 +10,8 @@ import pytest
 
 from conftest import DECKS, RunDeck
 from sdpdmelt.logfile import read_dump, read_thermo
-from sdpdmelt.paths import run_env
+from lmp_inprocess import lammps_error as _lammps_error
 from sdpdmelt.runner import run
-
-os.environ.update(run_env())    # LAMMPS_PLUGIN_PATH etc. before the lammps module loads
-from lammps import lammps    # noqa: E402
 
 ICE_BLOCK = Path(__file__).parents[1] / "examples" / "ice-block" / "in.ice-block"
 L_FUSION = 333550.0
@@ -287,20 +282,7 @@ pair_coeff 3 3 rho0 917 c 1 cv 900 eta 1e-3 kappa 237 T0 293.15
 
 def lammps_error(commands: list[str], setup: str = SETUP) -> str:
     """Run commands after the set-up; return the LAMMPS error message ('' if none)."""
-    log = Path(tempfile.mkstemp(suffix=".log")[1])
-    lmp = lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
-    try:
-        lmp.commands_string(setup)
-        for cmd in commands:
-            lmp.command(cmd)
-    except Exception as exc:    # the lammps module raises on LAMMPS errors
-        lines = [ln for ln in log.read_text(errors="replace").splitlines()
-                 if ln.startswith("ERROR")]
-        return lines[-1] if lines else str(exc)
-    finally:
-        lmp.close()
-        log.unlink(missing_ok=True)
-    return ""
+    return _lammps_error(setup, commands)
 
 
 NVE = "fix nve all sdpd/melt/nve"

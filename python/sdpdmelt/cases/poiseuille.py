@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from ..analytic import poiseuille_startup_velocity
-from .couette import levels, run_channel    # the same resolution levels
+# the same channel (width, fluid, sound speed) and resolution levels as the Couette case
+from .couette import H_CHANNEL, NU, RHO, SOUND, levels, run_channel
 
 __all__ = ["levels", "run_level"]
 
@@ -32,11 +33,7 @@ METRIC = "relative L2 error of u(y) at t = 0.1, 0.5, 2 h^2/nu (max over the thre
 TARGET = None
 ORDER_VAR = "dx"
 
-H_CHANNEL = 1.0e-3
-NU = 1.0e-6
-RHO = 1000.0
 FORCE = 8.0e-3
-SOUND = 0.05
 
 
 def _exact(y: np.ndarray, t: float, width: float, nu: float) -> np.ndarray:
