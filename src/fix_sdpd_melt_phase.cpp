@@ -11,6 +11,7 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_sdpd_melt.h"
 #include "update.h"
 
@@ -256,11 +257,17 @@ void FixSDPDMeltPhase::body_moments(double *sums, bool with_forces)
   const double *const *const v = atom->v;
   const double *const *const f = atom->f;
   const imageint *const image = atom->image;
-  const tagint *const tag = atom->tag;
-  tag_order.clear();
-  for (int i = 0; i < atom->nlocal; i++)
-    if (holds(i)) tag_order.push_back(i);
-  std::sort(tag_order.begin(), tag_order.end(), [tag](int a, int b) { return tag[a] < tag[b]; });
+  // the order changes only when atoms move in memory (a neighbour-list build: exchange, sort)
+  // or leave the body (a conversion marks it stale)
+  if (tag_order_stale || tag_order_built != neighbor->ncalls) {
+    const tagint *const tag = atom->tag;
+    tag_order.clear();
+    for (int i = 0; i < atom->nlocal; i++)
+      if (holds(i)) tag_order.push_back(i);
+    std::sort(tag_order.begin(), tag_order.end(), [tag](int a, int b) { return tag[a] < tag[b]; });
+    tag_order_built = neighbor->ncalls;
+    tag_order_stale = false;
+  }
   for (const int i : tag_order) {
     const double m = pair->particle_mass(i);
     double xu[3], r[3], c[3];
@@ -433,6 +440,7 @@ void FixSDPDMeltPhase::end_of_step()
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   if (global[0] > 0.0) {
     melted_total += (bigint) global[0];
+    tag_order_stale = true;    // the melted atoms left the body
     booked -= global[1];
     comm->forward_comm(this);    // ghosts learn the new type (and radius) now
     if (body == BODY_RIGID) body_from_particles(false);

@@ -65,7 +65,11 @@ class FixSDPDMeltPhase : public Fix {
   bigint body_step;
   bool body_valid;
 
-  std::vector<int> tag_order;    // scratch of body_moments()
+  // the body's owned atoms in tag order (body_moments), valid while no neighbour-list build
+  // (which moves atoms in memory) or conversion happened since
+  std::vector<int> tag_order;
+  bigint tag_order_built = -1;
+  bool tag_order_stale = true;
   void body_moments(double *sums, bool with_forces);
   bool body_state_from_particles(double *Pb, double *Lb, double *xcm, double *V, double *omega,
                                  double *gyration2 = nullptr);

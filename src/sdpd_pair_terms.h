@@ -106,9 +106,6 @@ inline void random_force(double sigma_perp, double sigma_par, const double *xi, 
   }
 }
 
-// Standard normals a pair needs: D for the random force, one for the heat noise (index D).
-template <int DIM> constexpr int pair_noise_count() { return DIM + 1; }
-
 }    // namespace SDPDMelt
 
 #endif

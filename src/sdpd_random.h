@@ -144,14 +144,6 @@ inline void box_muller(uint32_t a, uint32_t b, double &g0, double &g1)
 void box_muller_batch(int n, const uint32_t *__restrict a, const uint32_t *__restrict b,
                       double *__restrict g0, double *__restrict g1);
 
-// Four standard normals from one Philox block.
-inline void philox_gaussian4(const uint32_t counter[4], const uint32_t key[2], double g[4])
-{
-  const Philox4x32 r = philox4x32_10(counter, key);
-  box_muller(r.v[0], r.v[1], g[0], g[1]);
-  box_muller(r.v[2], r.v[3], g[2], g[3]);
-}
-
 // The Philox counter and key of the pair (tag_a, tag_b) at this timestep; symmetric in the two
 // tags.  64-bit tags and timesteps keep all their bits.
 inline void pair_counter(uint32_t seed, int64_t step, int64_t tag_a, int64_t tag_b,
@@ -174,7 +166,9 @@ inline void pair_gaussians(uint32_t seed, int64_t step, int64_t tag_a, int64_t t
 {
   uint32_t counter[4], key[2];
   pair_counter(seed, step, tag_a, tag_b, counter, key);
-  philox_gaussian4(counter, key, g);
+  const Philox4x32 r = philox4x32_10(counter, key);
+  box_muller(r.v[0], r.v[1], g[0], g[1]);
+  box_muller(r.v[2], r.v[3], g[2], g[3]);
 }
 
 }    // namespace SDPDMelt
