@@ -411,6 +411,15 @@ def test_sigkill_of_sdpdmelt_stops_its_mpirun(tmp_path: Path) -> None:
     assert not left, left
 
 
+def test_main_gives_back_the_signal_handlers() -> None:
+    # main() catches SIGTERM/SIGHUP only while it runs: an embedding program keeps its own
+    import signal
+
+    before = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGHUP)
+    assert cli.main(["--version"]) == 0
+    assert (signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGHUP)) == before
+
+
 def test_module_missing_deck_no_traceback(tmp_path: Path) -> None:
     proc = subprocess.run([sys.executable, "-m", "sdpdmelt", "run", str(tmp_path / "nope.lmp")],
                           capture_output=True, text=True, timeout=60)

@@ -325,11 +325,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     stop the LAMMPS run this command started (mpirun runs in its own session and would not
     get them) and exit with 128 + the signal number."""
     parser = build_parser()
+    previous: dict[int, Any] = {}
     for sig in (signal.SIGTERM, signal.SIGHUP):
         try:
-            signal.signal(sig, _on_signal)
+            previous[sig] = signal.signal(sig, _on_signal)
         except ValueError:    # not the main thread (an embedding program): leave it alone
             pass
+    try:
+        return _main(parser, argv)
+    finally:    # a program that calls main() gets its own handlers back
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def _main(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> int:
     try:
         args = parser.parse_args(list(argv) if argv is not None else None)
         if args.command is None:
